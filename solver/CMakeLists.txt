@@ -1,0 +1,8 @@
+add_library(singularis_solver
+  src/Expression.cpp
+  src/ExpressionParser.cpp
+  src/System.cpp
+  src/Newton.cpp
+)
+target_include_directories(singularis_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(singularis_solver PUBLIC Eigen3::Eigen)

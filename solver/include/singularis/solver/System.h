@@ -1,0 +1,103 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "singularis/solver/Expression.h"
+#include "singularis/solver/Interval.h"
+
+namespace singularis::solver
+{
+    /** A named variable of a system with the range of the initial search box (Sect. 3.3.2). */
+    struct Variable
+    {
+        std::string name;
+        Interval range;
+    };
+
+    /** One equation f(x) = 0 of a system, with a label saying where it comes from. */
+    struct Equation
+    {
+        Expression function;
+        std::string label;
+    };
+
+    /** A square-free description of Φ(x) = 0: named variables with ranges and equations.
+
+        This is the common currency of Singularis (architecture: mechanisms → System → solvers):
+        the mechanism formulation of Sect. 3.2 produces one, and singularity or workspace systems
+        (2.7), (2.8), (2.12)–(2.17), (4.15) are built by adding variables and equations to it.
+        The sparse Jacobian pattern is derived symbolically once, when an equation is added. */
+    class System
+    {
+    public:
+        /** Adds a variable and returns its index; throws std::invalid_argument on a duplicate
+            name or an empty/non-finite range. */
+        int addVariable(const std::string &name, Interval range);
+
+        /** Adds an equation f = 0 over the variables added so far. */
+        void addEquation(const Expression &function, const std::string &label = {});
+
+        std::size_t numVariables() const
+        {
+            return variables_.size();
+        }
+        std::size_t numEquations() const
+        {
+            return equations_.size();
+        }
+        const std::vector<Variable> &variables() const
+        {
+            return variables_;
+        }
+        const Variable &variable(int index) const
+        {
+            return variables_[index];
+        }
+        const std::vector<Equation> &equations() const
+        {
+            return equations_;
+        }
+        std::vector<std::string> variableNames() const;
+
+        /** Index of a variable by name, or -1. */
+        int variableIndex(const std::string &name) const;
+
+        /** f(x), one entry per equation. */
+        void evaluate(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> f) const;
+        Eigen::VectorXd evaluate(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+
+        /** Max-norm of f(x). */
+        double residual(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+
+        /** The sparse Jacobian Φ_x (rows: equations, columns: variables). */
+        Eigen::SparseMatrix<double> jacobian(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+
+        /** The same Jacobian, dense, written into `out` (resized when needed). */
+        void denseJacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::MatrixXd &out) const;
+
+        /** Number of structural non-zeros of the Jacobian. */
+        std::size_t jacobianNonZeros() const
+        {
+            return jacobianEntries_.size();
+        }
+
+        /** The centre of the variable box, a default starting point. */
+        Eigen::VectorXd boxCentre() const;
+
+    private:
+        struct JacobianEntry
+        {
+            int row;
+            int column;
+            Expression derivative;
+        };
+
+        std::vector<Variable> variables_;
+        std::vector<Equation> equations_;
+        std::vector<JacobianEntry> jacobianEntries_;
+    };
+}
