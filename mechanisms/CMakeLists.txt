@@ -1,0 +1,12 @@
+add_library(singularis_mechanisms
+  src/InputError.cpp
+  src/Mechanism.cpp
+  src/Formulation.cpp
+  src/JointFormulation.cpp
+  src/EquationFormulation.cpp
+  src/Kinematics.cpp
+  src/YamlReader.cpp
+  src/MechanismFile.cpp
+)
+target_include_directories(singularis_mechanisms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(singularis_mechanisms PUBLIC singularis_solver yaml-cpp)

@@ -1,0 +1,198 @@
+#include "singularis/mechanisms/YamlReader.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <set>
+
+#include "singularis/mechanisms/InputError.h"
+#include "singularis/solver/ExpressionParser.h"
+
+namespace singularis::mechanisms
+{
+    namespace
+    {
+        bool isIdentifier(const std::string &s)
+        {
+            if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_'))
+                return false;
+            for (char c : s)
+                if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_'))
+                    return false;
+            return s != "pi" && s != "sin" && s != "cos" && s != "sqrt";
+        }
+    }
+
+    std::string joinNames(const std::vector<std::string> &items)
+    {
+        std::string s;
+        for (std::size_t i = 0; i < items.size(); ++i)
+            s += (i ? ", " : "") + items[i];
+        return s;
+    }
+
+    YamlReader::YamlReader(std::string file) : file_(std::move(file))
+    {
+    }
+
+    void YamlReader::fail(const YAML::Node &node, const std::string &message, int columnOffset) const
+    {
+        const YAML::Mark mark = node.Mark();
+        if (mark.is_null())
+            throw InputError(file_, 0, 0, message);
+        throw InputError(file_, mark.line + 1, mark.column + 1 + columnOffset, message);
+    }
+
+    void YamlReader::checkKeys(const YAML::Node &map, const std::vector<std::string> &allowed, const std::string &what) const
+    {
+        std::set<std::string> seen;
+        for (const auto &kv : map)
+        {
+            const std::string key = kv.first.Scalar();
+            if (!seen.insert(key).second)
+                fail(kv.first, "key '" + key + "' is given twice in " + what);
+            if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+                fail(kv.first, "unknown key '" + key + "' in " + what + " (expected one of: " + joinNames(allowed) + ")");
+        }
+    }
+
+    YAML::Node YamlReader::require(const YAML::Node &map, const std::string &key, const std::string &what) const
+    {
+        const YAML::Node node = map[key];
+        if (!node)
+            fail(map, what + " needs the key '" + key + "'");
+        return node;
+    }
+
+    const YAML::Node &YamlReader::map(const YAML::Node &node, const std::string &what) const
+    {
+        if (!node.IsMap())
+            fail(node, "expected " + what + " as a map {key: value, ...}");
+        return node;
+    }
+
+    const YAML::Node &YamlReader::sequence(const YAML::Node &node, const std::string &what) const
+    {
+        if (!node.IsSequence())
+            fail(node, "expected " + what + " as a list [a, b, ...]");
+        return node;
+    }
+
+    std::string YamlReader::string(const YAML::Node &node, const std::string &what) const
+    {
+        if (!node.IsScalar() || node.Scalar().empty())
+            fail(node, "expected " + what + " as a non-empty string");
+        return node.Scalar();
+    }
+
+    std::string YamlReader::identifier(const YAML::Node &node, const std::string &what) const
+    {
+        const std::string s = string(node, what);
+        if (!isIdentifier(s))
+            fail(node, "expected " + what + " as a name (letters, digits and '_', starting with a letter or '_'; not pi, sin, cos or sqrt), got '" + s + "'");
+        return s;
+    }
+
+    bool YamlReader::boolean(const YAML::Node &node, const std::string &what) const
+    {
+        bool value = false;
+        if (!node.IsScalar() || !YAML::convert<bool>::decode(node, value))
+            fail(node, "expected " + what + " as true or false");
+        return value;
+    }
+
+    double YamlReader::number(const YAML::Node &node, const std::string &what) const
+    {
+        if (!node.IsScalar())
+            fail(node, "expected " + what + " as a number");
+        const std::string text = node.Scalar();
+        static const std::set<std::string> nonFinite = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF",
+                                                        "-.inf", "-.Inf", "-.INF", "+.inf", "+.Inf", "+.INF",
+                                                        "nan", "NaN", "inf", "-inf", "+inf", "Infinity", "-Infinity"};
+        if (nonFinite.count(text))
+            fail(node, "expected " + what + " as a finite number, got '" + text + "'");
+        char *end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() && *end == '\0')
+        {
+            if (!std::isfinite(v))
+                fail(node, "expected " + what + " as a finite number, got '" + text + "'");
+            return v;
+        }
+        const solver::Expression e = expression(node, text, {}, what);
+        if (!e.isConstant() || !std::isfinite(e.constantValue()))
+            fail(node, "expected " + what + " as a finite number, got '" + text + "'");
+        return e.constantValue();
+    }
+
+    solver::Expression YamlReader::expression(const YAML::Node &node, const std::string &text,
+                                  const std::map<std::string, int> &variables, const std::string &what,
+                                  bool equation) const
+    {
+        const solver::SymbolResolver resolve = [&](const std::string &symbol) -> std::optional<solver::Expression> {
+            if (const auto v = variables.find(symbol); v != variables.end())
+                return solver::Expression::variable(v->second);
+            if (const auto c = constants_.find(symbol); c != constants_.end())
+                return solver::Expression(c->second);
+            return std::nullopt;
+        };
+        try
+        {
+            return equation ? solver::parseEquation(text, resolve) : solver::parseExpression(text, resolve);
+        }
+        catch (const solver::ExpressionError &e)
+        {
+            const bool quoted = node.Tag() == "!";
+            fail(node, "in " + what + " '" + text + "': " + e.what(), static_cast<int>(e.column()) + (quoted ? 1 : 0));
+        }
+    }
+
+    Eigen::Vector3d YamlReader::vector(const YAML::Node &node, int size, const std::string &what) const
+    {
+        if (!node.IsSequence() || static_cast<int>(node.size()) != size)
+            fail(node, "expected " + what + " as a list of " + std::to_string(size) + " numbers");
+        Eigen::Vector3d v = Eigen::Vector3d::Zero();
+        for (int i = 0; i < size; ++i)
+            v[i] = number(node[i], what);
+        return v;
+    }
+
+    Eigen::Vector3d YamlReader::axis(const YAML::Node &node, int size, const std::string &what) const
+    {
+        const Eigen::Vector3d v = vector(node, size, what);
+        if (v.norm() < 1e-12)
+            fail(node, "expected " + what + " as a non-zero vector");
+        return v.normalized();
+    }
+
+    solver::Interval YamlReader::range(const YAML::Node &node, const std::string &what) const
+    {
+        if (!node.IsSequence() || node.size() != 2)
+            fail(node, "expected " + what + " as a range [lo, hi]");
+        const solver::Interval r{number(node[0], what), number(node[1], what)};
+        if (!(r.lo < r.hi))
+            fail(node, "expected " + what + " as a non-empty range [lo, hi] with lo < hi");
+        return r;
+    }
+
+    void YamlReader::readConstants(const YAML::Node &node)
+    {
+        if (!node)
+            return;
+        map(node, "'constants'");
+        for (const auto &kv : node)
+        {
+            const std::string name = identifier(kv.first, "a constant name");
+            if (constants_.count(name))
+                fail(kv.first, "constant '" + name + "' is defined twice");
+            constants_[name] = number(kv.second, "constant '" + name + "'");
+        }
+    }
+
+    long YamlReader::integer(const YAML::Node &node, const std::string &what) const
+    {
+        const double v = number(node, what);
+        if (v < 1 || v != std::floor(v) || v > 1e15)
+            fail(node, "expected " + what + " as a positive integer");
+        return static_cast<long>(v);
+    }
+}
