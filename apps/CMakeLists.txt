@@ -1,0 +1,7 @@
+add_executable(singularis
+  singularis.cpp
+  src/CheckCommand.cpp
+  src/SolveConfigCommand.cpp
+)
+target_include_directories(singularis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(singularis PRIVATE singularis_mechanisms Boost::program_options nlohmann_json::nlohmann_json)

@@ -1,0 +1,97 @@
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+
+#include "Commands.h"
+#include "singularis/mechanisms/JointFormulation.h"
+#include "singularis/mechanisms/MechanismFile.h"
+
+namespace po = boost::program_options;
+
+namespace singularis::apps
+{
+    namespace
+    {
+        std::string list(const std::vector<std::string> &names)
+        {
+            if (names.empty())
+                return "(none)";
+            std::string s;
+            for (std::size_t i = 0; i < names.size(); ++i)
+                s += (i ? ", " : "") + names[i];
+            return s;
+        }
+    }
+
+    int checkCommand(const std::vector<std::string> &args)
+    {
+        po::options_description options("singularis check FILE.yaml");
+        options.add_options()("file", po::value<std::string>()->required(), "mechanism file");
+        po::positional_options_description positional;
+        positional.add("file", 1);
+        po::variables_map vm;
+        try
+        {
+            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError{std::string(e.what()) + "\nusage: singularis check FILE.yaml"};
+        }
+
+        const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
+        const mechanisms::MobilityReport report = mechanisms::checkMobility(file);
+        const mechanisms::Formulation &f = *file.formulation;
+        const auto *joint = dynamic_cast<const mechanisms::JointFormulation *>(&f);
+
+        std::cout << "mechanism: " << file.name << " (" << (joint ? "joint form, " : "equation form")
+                  << (joint ? (joint->mechanism().planar ? "planar" : "spatial") : "") << ")\n";
+        std::cout << "file: " << file.path << "\n";
+        std::cout << "equations: " << report.equations << "\n";
+        std::cout << "variables: " << report.variables << " (" << list(f.system().variableNames()) << ")\n";
+        if (joint)
+        {
+            const auto &m = joint->mechanism();
+            std::cout << "links: " << m.links.size() << " (ground: " << m.links[0] << "), joints: " << m.joints.size() << "\n";
+            std::cout << "loops: " << f.loopCount() << "\n";
+            std::cout << "mobility: " << report.mobility << " (Gruebler-Kutzbach: " << m.grueblerMobility() << ")\n";
+            std::vector<std::string> actuated;
+            for (const auto &j : m.joints)
+                if (j.actuated)
+                    actuated.push_back(j.name + " (" + mechanisms::toString(j.type) + ")");
+            std::cout << "actuated joints: " << list(actuated) << "\n";
+        }
+        else
+        {
+            std::cout << "mobility: " << report.mobility << "\n";
+            std::cout << "inputs: " << list(f.inputNames()) << "\n";
+        }
+        std::cout << "outputs: " << list(f.outputNames()) << "\n";
+        std::vector<std::string> coordinates;
+        for (const auto &c : f.coordinates())
+            coordinates.push_back(c.name);
+        std::cout << "named coordinates: " << list(coordinates) << "\n";
+        std::cout << "velocity equation L: " << report.velocityRows << " x " << report.velocityCols;
+        if (report.removedVelocityRows)
+            std::cout << " (" << report.removedVelocityRows << " dependent loop rows removed)";
+        std::cout << "; L_y: " << (f.hasInputs() ? "square" : "needs inputs")
+                  << "; L_z: " << (f.hasOutputs() ? "square" : "needs outputs") << "\n";
+        if (report.assembled)
+        {
+            const auto velocity = mechanisms::analyseVelocity(f, report.configuration.q);
+            std::cout << std::setprecision(6) << "assembled configuration: residual " << report.configuration.residual;
+            if (velocity.hasLy)
+                std::cout << ", det(L_y) = " << velocity.detLy << ", sigma_min(L_y) = " << velocity.sigmaMinLy;
+            if (velocity.hasLz)
+                std::cout << ", det(L_z) = " << velocity.detLz << ", sigma_min(L_z) = " << velocity.sigmaMinLz;
+            std::cout << "\n";
+        }
+        else
+            std::cout << "assembled configuration: none found (mobility counted as variables - equations)\n";
+        std::cout << "status: ok\n";
+        return 0;
+    }
+}

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace singularis::apps
+{
+    /** Thrown for a bad command line: printed with the usage, exit code 2. */
+    struct UsageError
+    {
+        std::string message;
+    };
+
+    /** `singularis check FILE.yaml`: validates and prints the summary of a mechanism. */
+    int checkCommand(const std::vector<std::string> &args);
+
+    /** `singularis solve-config FILE.yaml --inputs name=value,... [--seed name=value,...]`. */
+    int solveConfigCommand(const std::vector<std::string> &args);
+}

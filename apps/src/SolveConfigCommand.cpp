@@ -1,0 +1,98 @@
+#include <cmath>
+#include <iostream>
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "singularis/mechanisms/Kinematics.h"
+#include "singularis/mechanisms/MechanismFile.h"
+
+namespace po = boost::program_options;
+
+namespace singularis::apps
+{
+    namespace
+    {
+        nlohmann::json number(double v)
+        {
+            return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+        }
+    }
+
+    int solveConfigCommand(const std::vector<std::string> &args)
+    {
+        const char *usage = "usage: singularis solve-config FILE.yaml --inputs name=value,... [--seed name=value,...]";
+        po::options_description options("singularis solve-config");
+        options.add_options()("file", po::value<std::string>()->required(), "mechanism file")(
+            "inputs", po::value<std::string>()->default_value(""),
+            "named coordinates to fix, name=value,... (the inputs: forward kinematics; the outputs: inverse kinematics)")(
+            "seed", po::value<std::string>()->default_value(""),
+            "named coordinates of a nearby configuration, name=value,... (default: the file's seed)");
+        po::positional_options_description positional;
+        positional.add("file", 1);
+        po::variables_map vm;
+        std::map<std::string, double> fixed, seed;
+        try
+        {
+            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+            po::notify(vm);
+            fixed = mechanisms::parseAssignments(vm["inputs"].as<std::string>());
+            seed = mechanisms::parseAssignments(vm["seed"].as<std::string>());
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError{std::string(e.what()) + "\n" + usage};
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw UsageError{std::string(e.what()) + "\n" + usage};
+        }
+
+        const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
+        mechanisms::checkMobility(file);
+        const mechanisms::Formulation &f = *file.formulation;
+        for (const auto *values : {&fixed, &seed})
+            for (const auto &kv : *values)
+                if (f.coordinateIndex(kv.first) < 0)
+                    throw UsageError{"'" + kv.first + "' is not a named coordinate of " + file.name + "\n" + usage};
+        if (seed.empty())
+            seed = file.seed;
+
+        mechanisms::Configuration c;
+        try
+        {
+            c = mechanisms::solveConfiguration(f, fixed, seed);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw UsageError{std::string(e.what()) + "\n" + usage};
+        }
+        const mechanisms::VelocityAnalysis v = mechanisms::analyseVelocity(f, c.q);
+
+        nlohmann::json out;
+        out["converged"] = c.converged;
+        out["coordinates"] = nlohmann::json::object();
+        for (const auto &[name, value] : f.coordinateValues(c.q, false))
+            out["coordinates"][name] = number(value);
+        out["output"] = nlohmann::json::object();
+        for (const auto &[name, value] : f.coordinateValues(c.q, true))
+            out["output"][name] = number(value);
+        out["variables"] = nlohmann::json::object();
+        for (std::size_t i = 0; i < f.system().numVariables(); ++i)
+            out["variables"][f.system().variable(static_cast<int>(i)).name] = number(c.q[static_cast<Eigen::Index>(i)]);
+        out["residual"] = number(c.residual);
+        out["det_Ly"] = v.hasLy ? number(v.detLy) : nlohmann::json(nullptr);
+        out["det_Lz"] = v.hasLz ? number(v.detLz) : nlohmann::json(nullptr);
+        out["sigma_min_Ly"] = v.hasLy ? number(v.sigmaMinLy) : nlohmann::json(nullptr);
+        out["sigma_min_Lz"] = v.hasLz ? number(v.sigmaMinLz) : nlohmann::json(nullptr);
+        std::cout << out.dump(2) << std::endl;
+        if (!c.converged)
+        {
+            std::cerr << "singularis: Newton did not converge (residual " << c.residual
+                      << "); try another --seed or check that the inputs are reachable\n";
+            return 1;
+        }
+        return 0;
+    }
+}

@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(bench_kinematics kinematics/KinematicsBenchmark.cpp)
+target_link_libraries(bench_kinematics PRIVATE singularis_mechanisms benchmark::benchmark)
+target_compile_definitions(bench_kinematics PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models")

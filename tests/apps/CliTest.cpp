@@ -1,0 +1,119 @@
+// End-to-end tests of the `singularis` command line.
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../mechanisms/TestModels.h"
+
+namespace
+{
+    struct CliRun
+    {
+        int status;
+        std::string out;
+        std::string err;
+    };
+
+    CliRun runCli(const std::string &arguments)
+    {
+        // One stderr file per process: ctest runs the tests of this file in parallel processes.
+        const std::string errFile = testing::TempDir() + "/singularis_cli_stderr_" + std::to_string(getpid()) + ".txt";
+        const std::string command = std::string(SINGULARIS_CLI) + " " + arguments + " 2>" + errFile;
+        CliRun r{0, {}, {}};
+        FILE *pipe = popen(command.c_str(), "r");
+        std::array<char, 4096> buffer{};
+        while (std::fgets(buffer.data(), buffer.size(), pipe))
+            r.out += buffer.data();
+        const int status = pclose(pipe);
+        r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        FILE *err = std::fopen(errFile.c_str(), "r");
+        while (err && std::fgets(buffer.data(), buffer.size(), err))
+            r.err += buffer.data();
+        if (err)
+            std::fclose(err);
+        return r;
+    }
+}
+
+TEST(Cli, CheckSucceedsOnEveryBundledModel)
+{
+    for (const auto &name : singularis::test::bundledModels())
+    {
+        const CliRun r = runCli("check " + singularis::test::modelPath(name));
+        EXPECT_EQ(r.status, 0) << name << "\n" << r.err;
+        EXPECT_NE(r.out.find("status: ok"), std::string::npos) << name << "\n" << r.out;
+        EXPECT_NE(r.out.find("mobility: "), std::string::npos) << name;
+    }
+}
+
+TEST(Cli, CheckPrintsTheThreeRRRNumbers)
+{
+    const CliRun r = runCli("check " + singularis::test::modelPath("three-rrr"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("equations: 11\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("variables: 14 "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("loops: 2\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("mobility: 3 "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("velocity equation L: 9 x 12"), std::string::npos) << r.out;
+}
+
+TEST(Cli, SolveConfigPrintsTheThreeSliderConfigurationAsJson)
+{
+    const CliRun r = runCli("solve-config " + singularis::test::modelPath("three-slider-unequal") +
+                      " --inputs yA=0.8 --seed yB=0.5,xC=0.5");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    // L1 = 1, L2 = 0.8, y_A = 0.8: x_C = 0.6, y_B = sqrt(0.64 − 0.36).
+    const double xC = 0.6, yB = std::sqrt(0.28);
+    EXPECT_NEAR(j["coordinates"]["yA"].get<double>(), 0.8, 1e-12);
+    EXPECT_NEAR(j["coordinates"]["xC"].get<double>(), xC, 1e-10);
+    EXPECT_NEAR(j["output"]["yB"].get<double>(), yB, 1e-10);
+    EXPECT_LT(j["residual"].get<double>(), 1e-10);
+    EXPECT_NEAR(j["det_Ly"].get<double>(), -4 * xC * yB, 1e-9);
+    EXPECT_NEAR(j["det_Lz"].get<double>(), 4 * 0.8 * xC, 1e-9);
+}
+
+TEST(Cli, SolveConfigReportsUnreachableInputs)
+{
+    // |y_A| > L1: no assembly.
+    const CliRun r = runCli("solve-config " + singularis::test::modelPath("three-slider") + " --inputs yA=1.5");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("did not converge"), std::string::npos) << r.err;
+    EXPECT_FALSE(nlohmann::json::parse(r.out)["converged"].get<bool>());
+}
+
+TEST(Cli, BadCommandLinesExitWithCode2)
+{
+    EXPECT_EQ(runCli("").status, 2);
+    EXPECT_EQ(runCli("frobnicate").status, 2);
+    const CliRun r = runCli("solve-config " + singularis::test::modelPath("three-slider") + " --inputs yA");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("expected name=value"), std::string::npos) << r.err;
+    const CliRun unknown = runCli("solve-config " + singularis::test::modelPath("three-slider") + " --inputs qq=1");
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("'qq' is not a named coordinate"), std::string::npos) << unknown.err;
+}
+
+TEST(Cli, BadInputFilesGiveFileLineColumnAndExitCode2)
+{
+    const std::string dir = std::string(SINGULARIS_TEST_DATA_DIR) + "/bad";
+    int files = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(dir))
+    {
+        const std::string path = entry.path().string();
+        const CliRun r = runCli("check " + path);
+        EXPECT_EQ(r.status, 2) << path << "\n" << r.err;
+        // One line: FILE:LINE:COLUMN: message
+        EXPECT_EQ(r.err.rfind(path + ":", 0), 0u) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_TRUE(r.out.empty());
+        ++files;
+    }
+    EXPECT_GE(files, 12);
+}
