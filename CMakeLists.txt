@@ -26,10 +26,18 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ompl REQUIRED)  # Debian's omplConfig.cmake defines variables, no imported target
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+
+add_library(singularis_ompl INTERFACE)
+target_include_directories(singularis_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(singularis_ompl INTERFACE ${OMPL_LIBRARIES} Eigen3::Eigen)
 
 add_subdirectory(solver)
 add_subdirectory(mechanisms)
 add_subdirectory(state_spaces)
+add_subdirectory(planners)
 add_subdirectory(plugins)
 add_subdirectory(apps)
 

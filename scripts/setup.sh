@@ -12,7 +12,7 @@ packages=(
   build-essential cmake pkg-config
   libompl-dev ompl-demos libode-dev
   libeigen3-dev libfcl-dev libyaml-cpp-dev
-  libboost-dev libboost-program-options-dev libboost-filesystem-dev
+  libboost-dev libboost-program-options-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   coinor-libclp-dev libnanoflann-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev
 )

@@ -27,6 +27,14 @@ namespace singularis::solver
         equations_.push_back({function, label});
     }
 
+    void System::addInequality(const Expression &function, const std::string &label)
+    {
+        for (int column : function.variables())
+            if (column < 0 || column >= static_cast<int>(variables_.size()))
+                throw std::invalid_argument("inequality '" + label + "' uses an undefined variable");
+        inequalities_.push_back({function, label});
+    }
+
     std::vector<std::string> System::variableNames() const
     {
         std::vector<std::string> names;

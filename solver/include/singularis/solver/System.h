@@ -25,7 +25,7 @@ namespace singularis::solver
         std::string label;
     };
 
-    /** A square-free description of Φ(x) = 0: named variables with ranges and equations.
+    /** A description of Φ(x) = 0: named variables with ranges and equations.
 
         This is the common currency of Singularis (architecture: mechanisms → System → solvers):
         the mechanism formulation of Sect. 3.2 produces one, and singularity or workspace systems
@@ -40,6 +40,14 @@ namespace singularis::solver
 
         /** Adds an equation f = 0 over the variables added so far. */
         void addEquation(const Expression &function, const std::string &label = {});
+
+        /** Adds an inequality g ≥ 0, e.g. the nonzero conditions (3.21)–(3.22). Solvers that
+            enclose solution sets honour them; Newton ignores them. */
+        void addInequality(const Expression &function, const std::string &label = {});
+        const std::vector<Equation> &inequalities() const
+        {
+            return inequalities_;
+        }
 
         std::size_t numVariables() const
         {
@@ -98,6 +106,7 @@ namespace singularis::solver
 
         std::vector<Variable> variables_;
         std::vector<Equation> equations_;
+        std::vector<Equation> inequalities_;
         std::vector<JacobianEntry> jacobianEntries_;
     };
 }

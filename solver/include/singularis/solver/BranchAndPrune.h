@@ -1,0 +1,34 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <limits>
+
+#include "singularis/solver/BoxSet.h"
+#include "singularis/solver/System.h"
+
+namespace singularis::solver
+{
+    /** Parameters of Algorithm 3.1. */
+    struct BranchAndPruneOptions
+    {
+        double sigma = 0.05;  ///< σ: a box whose widest side is ≤ σ is a solution box
+        double rho = 0.9;     ///< ρ: shrinking repeats while the volume ratio stays ≤ ρ
+        unsigned threads = 1; ///< work-queue threads (Sect. 3.3.4); the solution set is identical for any N
+        double timeLimit = std::numeric_limits<double>::infinity();  ///< seconds
+        long maxBoxes = 0;    ///< bound on boxes processed; 0: none
+        bool smear = false;   ///< bisect the dimension of largest smear instead of the widest
+        const std::atomic<bool> *interrupt = nullptr;  ///< set to stop early, keeping what was found
+        /** Called from the driver about every `progressInterval` seconds with the counters and the
+            number of pending boxes (the CLI prints them on stderr). */
+        std::function<void(const SolverStats &, long pending)> progress;
+        double progressInterval = 0.5;
+    };
+
+    /** Encloses every solution of `system` (equations and inequalities) inside its variable box by
+        solution boxes of size ≤ σ (book Algorithm 3.1): the system is brought to the quadratic
+        canonical form (3.18)–(3.20); each box is shrunk by an interval HC4 contractor and by the
+        linear relaxation of Fig. 3.3 solved with CLP (LP1/LP2), then bisected. A box is never
+        discarded unless it provably holds no solution. */
+    BoxSet branchAndPrune(const System &system, const BranchAndPruneOptions &options);
+}
