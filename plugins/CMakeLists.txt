@@ -1,4 +1,8 @@
-# Plugin registry and built-in plugins (branch_and_prune, atlas planners, fcl).
-# The module has no sources yet: the registry comes with the first plugin.
-add_library(singularis_plugins INTERFACE)
-target_link_libraries(singularis_plugins INTERFACE singularis_state_spaces)
+# Plugin registry (Boost.DLL) and the built-in plugins.
+add_library(singularis_plugins
+  src/PluginRegistry.cpp
+  src/Builtins.cpp
+)
+target_include_directories(singularis_plugins PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(singularis_plugins PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(singularis_plugins PUBLIC singularis_solver singularis_planners Boost::headers singularis_ompl ${CMAKE_DL_LIBS})

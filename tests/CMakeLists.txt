@@ -1,9 +1,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# singularis_test(NAME SOURCES... [LIBS libraries...])
 function(singularis_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE singularis_mechanisms GTest::gtest_main)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE singularis_mechanisms ${T_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models"
     SINGULARIS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -16,3 +18,18 @@ singularis_test(test_mechanisms mechanisms/FormulationTest.cpp mechanisms/Models
                 mechanisms/BadInputTest.cpp)
 singularis_test(test_cli apps/CliTest.cpp)
 add_dependencies(test_cli singularis)
+
+# Suites of the branch-and-prune solver, the singularity sets and the planners (one file each).
+include(${CMAKE_CURRENT_SOURCE_DIR}/bnp.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/singularities.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake OPTIONAL)
+
+# The plugin registry, with an external example plugin built as its own shared library.
+add_library(singularis_example_plugin MODULE plugins/example_plugin/ExamplePlugin.cpp)
+target_link_libraries(singularis_example_plugin PRIVATE singularis_plugins)
+set_target_properties(singularis_example_plugin PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/example_plugins)
+singularis_test(test_plugins plugins/PluginRegistryTest.cpp LIBS singularis_plugins)
+target_compile_definitions(test_plugins PRIVATE SINGULARIS_EXAMPLE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/example_plugins")
+add_dependencies(test_plugins singularis_example_plugin)

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+#include "singularis/plugins/Registry.h"
+#include "singularis/solver/BranchAndPrune.h"
+
+namespace boost::dll
+{
+    class shared_library;
+}
+
+namespace singularis::plugins
+{
+    /** A solver of polynomial systems that encloses their solution sets in boxes. */
+    using SolverFactory = std::function<solver::BoxSet(const solver::System &, const solver::BranchAndPruneOptions &)>;
+
+    /** An OMPL planner on a given space information. */
+    using PlannerFactory = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)>;
+
+    /** All the named, loadable parts of Singularis, one registry per kind. There is no global
+        instance: builtinPlugins() makes one with the parts compiled in, and loadPlugins() adds
+        those of external shared libraries. */
+    class PluginRegistry
+    {
+    public:
+        PluginRegistry();
+        ~PluginRegistry();
+        PluginRegistry(PluginRegistry &&) noexcept;
+        PluginRegistry &operator=(PluginRegistry &&) noexcept;
+
+        Registry<SolverFactory> &solvers()
+        {
+            return solvers_;
+        }
+        const Registry<SolverFactory> &solvers() const
+        {
+            return solvers_;
+        }
+
+        Registry<PlannerFactory> &planners()
+        {
+            return planners_;
+        }
+        const Registry<PlannerFactory> &planners() const
+        {
+            return planners_;
+        }
+
+        /** Loads every shared library (`*.so`) of a directory and calls its registration
+            function, exported with SINGULARIS_PLUGIN (Plugin.h). The libraries stay loaded as
+            long as the registry lives, since the parts they created use their code. Throws
+            std::runtime_error naming the library on failure. */
+        void loadPlugins(const std::string &directory);
+
+        /** loadPlugins() on each directory of a ':'-separated list (SINGULARIS_PLUGIN_PATH). */
+        void loadPluginPath(const std::string &path);
+
+    private:
+        // Declared first so that they are unloaded last, after the factories they hold code of.
+        std::vector<std::unique_ptr<boost::dll::shared_library>> libraries_;
+        Registry<SolverFactory> solvers_{"solver"};
+        Registry<PlannerFactory> planners_{"planner"};
+    };
+
+    /** A registry holding the built-in plugins (the `branch_and_prune` solver, ...). */
+    PluginRegistry builtinPlugins();
+}
