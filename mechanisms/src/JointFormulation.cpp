@@ -189,7 +189,7 @@ namespace singularis::mechanisms
         return out;
     }
 
-    JointFormulation::Vec JointFormulation::jointPoint(int j) const
+    JointFormulation::Vec JointFormulation::jointOffset(int j) const
     {
         const Joint &joint = mechanism_.joints[j];
         Vec p = rotate(joint.first, joint.atFirst);
@@ -200,8 +200,14 @@ namespace singularis::mechanisms
             for (int i = 0; i < 3; ++i)
                 p[i] = p[i] + dj * d[i];
         }
+        return p;
+    }
+
+    JointFormulation::Vec JointFormulation::jointPoint(int j) const
+    {
+        Vec p = jointOffset(j);
         for (int i = 0; i < 3; ++i)
-            p[i] = origin_[joint.first][i] + p[i];
+            p[i] = origin_[mechanism_.joints[j].first][i] + p[i];
         return p;
     }
 
@@ -224,14 +230,7 @@ namespace singularis::mechanisms
             else
             {
                 // The child is the first link: r_first = P (from the second link) − R_first (at + d·axis).
-                Vec local = rotate(joint.first, joint.atFirst);
-                if (joint.type == JointType::Prismatic)
-                {
-                    const Vec d = rotate(joint.first, joint.axisFirst);
-                    const Expression dj = Expression::variable(displacementVariable_[edge.joint]);
-                    for (int i = 0; i < 3; ++i)
-                        local[i] = local[i] + dj * d[i];
-                }
+                const Vec local = jointOffset(edge.joint);
                 const Vec q = rotate(joint.second, joint.atSecond);
                 for (int i = 0; i < 3; ++i)
                     r[i] = origin_[joint.second][i] + q[i] - local[i];

@@ -72,7 +72,8 @@ namespace singularis::mechanisms
         void buildVelocityEquation();
 
         Vec rotate(int link, const Eigen::Vector3d &v) const;
-        Vec jointPoint(int joint) const;  ///< P_i in F_1 as seen from the first link
+        Vec jointOffset(int joint) const;  ///< R_first (p_i + d_i·axis): P_i relative to the first link's origin
+        Vec jointPoint(int joint) const;   ///< P_i in F_1 as seen from the first link
         /** Unit twists of a joint in F_1: 3-vectors (v_x, v_y, ω) planar, 6-vectors (v_O; ω) spatial. */
         std::vector<std::vector<solver::Expression>> jointTwists(int joint) const;
 
