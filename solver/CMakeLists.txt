@@ -2,6 +2,7 @@ add_library(singularis_solver
   src/Expression.cpp
   src/ExpressionParser.cpp
   src/System.cpp
+  src/ExpressionTape.cpp
   src/Newton.cpp
 )
 target_include_directories(singularis_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,5 +1,6 @@
-// Cost of the primitives every solver and planner calls in its inner loop: Φ, its sparse Jacobian,
-// L(q), and a forward-kinematics Newton solve, on bundled models.
+// Cost of the primitives every solver and planner calls in its inner loop: Φ, its Jacobian, L(q),
+// the velocity analysis (determinants, smallest singular values), and a forward-kinematics Newton
+// solve, on bundled models.
 #include <benchmark/benchmark.h>
 
 #include "singularis/mechanisms/Kinematics.h"
@@ -53,6 +54,17 @@ namespace
     void evaluateL(benchmark::State &state, const std::string &name)
     {
         const Model &m = model(name);
+        Eigen::MatrixXd L;
+        for (auto _ : state)
+        {
+            m.file.formulation->velocity().evaluate(m.q, L);
+            benchmark::DoNotOptimize(L.data());
+        }
+    }
+
+    void analyseVelocity(benchmark::State &state, const std::string &name)
+    {
+        const Model &m = model(name);
         for (auto _ : state)
             benchmark::DoNotOptimize(mechanisms::analyseVelocity(*m.file.formulation, m.q).detLy);
     }
@@ -75,6 +87,8 @@ BENCHMARK_CAPTURE(evaluateJacobian, three_rrr, std::string("three-rrr"));
 BENCHMARK_CAPTURE(evaluateJacobian, gough_stewart, std::string("gough-stewart"));
 BENCHMARK_CAPTURE(evaluateL, three_rrr, std::string("three-rrr"));
 BENCHMARK_CAPTURE(evaluateL, gough_stewart_joints, std::string("gough-stewart-joints"));
+BENCHMARK_CAPTURE(analyseVelocity, three_rrr, std::string("three-rrr"));
+BENCHMARK_CAPTURE(analyseVelocity, gough_stewart_joints, std::string("gough-stewart-joints"));
 BENCHMARK_CAPTURE(forwardKinematics, three_rrr, std::string("three-rrr"));
 BENCHMARK_CAPTURE(forwardKinematics, gough_stewart, std::string("gough-stewart"));
 BENCHMARK_MAIN();

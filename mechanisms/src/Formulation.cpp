@@ -1,5 +1,6 @@
 #include "singularis/mechanisms/Formulation.h"
 
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,11 +11,28 @@ namespace singularis::mechanisms
 {
     Eigen::MatrixXd VelocityEquation::evaluate(const Eigen::Ref<const Eigen::VectorXd> &q) const
     {
-        Eigen::MatrixXd L(rows, cols);
+        Eigen::MatrixXd L;
+        evaluate(q, L);
+        return L;
+    }
+
+    void VelocityEquation::evaluate(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::MatrixXd &L) const
+    {
+        std::shared_ptr<const solver::ExpressionTape> tape = std::atomic_load(&tape_);
+        if (!tape)
+        {
+            tape = std::make_shared<const solver::ExpressionTape>(entries);
+            std::atomic_store(&tape_, tape);
+        }
+        thread_local std::vector<double> buffer;
+        if (buffer.size() < tape->scratchSize() + entries.size())
+            buffer.resize(tape->scratchSize() + entries.size());
+        double *values = buffer.data() + tape->scratchSize();
+        tape->evaluate(q.data(), values, buffer.data());
+        L.resize(rows, cols);
         for (int r = 0; r < rows; ++r)
             for (int c = 0; c < cols; ++c)
-                L(r, c) = at(r, c).evaluate(q.data());
-        return L;
+                L(r, c) = values[static_cast<std::size_t>(r) * cols + c];
     }
 
     std::vector<int> VelocityEquation::yColumns() const
@@ -183,6 +201,7 @@ namespace singularis::mechanisms
         const int removed = velocity_.rows - rank;
         velocity_.entries = std::move(entries);
         velocity_.rows = rank;
+        velocity_.invalidate();
         return removed;
     }
 }

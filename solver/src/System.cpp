@@ -1,5 +1,6 @@
 #include "singularis/solver/System.h"
 
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,6 +13,7 @@ namespace singularis::solver
         if (!std::isfinite(range.lo) || !std::isfinite(range.hi) || !(range.lo < range.hi))
             throw std::invalid_argument("variable '" + name + "' needs a range [lo, hi] with lo < hi");
         variables_.push_back({name, range});
+        compiled_.reset();
         return static_cast<int>(variables_.size()) - 1;
     }
 
@@ -25,6 +27,36 @@ namespace singularis::solver
             jacobianEntries_.push_back({row, column, function.derivative(column)});
         }
         equations_.push_back({function, label});
+        compiled_.reset();
+    }
+
+    const System::Compiled &System::compiled() const
+    {
+        // Lazily compiled; concurrent first calls may both compile, and one result is kept.
+        std::shared_ptr<const Compiled> c = std::atomic_load(&compiled_);
+        if (!c)
+        {
+            std::vector<Expression> values, derivatives;
+            for (const auto &e : equations_)
+                values.push_back(e.function);
+            for (const auto &e : jacobianEntries_)
+                derivatives.push_back(e.derivative);
+            c = std::make_shared<const Compiled>(Compiled{ExpressionTape(values), ExpressionTape(derivatives)});
+            std::atomic_store(&compiled_, c);
+        }
+        return *c;
+    }
+
+    namespace
+    {
+        /** Per-thread scratch memory of tape evaluations: no allocation once it has grown. */
+        double *scratch(std::size_t size)
+        {
+            thread_local std::vector<double> buffer;
+            if (buffer.size() < size)
+                buffer.resize(size);
+            return buffer.data();
+        }
     }
 
     void System::addInequality(const Expression &function, const std::string &label)
@@ -54,8 +86,16 @@ namespace singularis::solver
 
     void System::evaluate(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> f) const
     {
-        for (std::size_t i = 0; i < equations_.size(); ++i)
-            f[i] = equations_[i].function.evaluate(x.data());
+        const ExpressionTape &tape = compiled().values;
+        if (f.innerStride() == 1)
+            tape.evaluate(x.data(), f.data(), scratch(tape.scratchSize() + f.size()));
+        else
+        {
+            double *buffer = scratch(tape.scratchSize() + f.size());
+            tape.evaluate(x.data(), buffer + tape.scratchSize(), buffer);
+            for (Eigen::Index i = 0; i < f.size(); ++i)
+                f[i] = buffer[tape.scratchSize() + i];
+        }
     }
 
     Eigen::VectorXd System::evaluate(const Eigen::Ref<const Eigen::VectorXd> &x) const
@@ -67,10 +107,11 @@ namespace singularis::solver
 
     double System::residual(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
+        const Eigen::VectorXd f = evaluate(x);
         double r = 0.0;
-        for (const auto &e : equations_)
+        for (Eigen::Index i = 0; i < f.size(); ++i)
         {
-            const double v = std::abs(e.function.evaluate(x.data()));
+            const double v = std::abs(f[i]);
             if (!(v <= r))  // keeps NaN
                 r = v;
         }
@@ -79,10 +120,14 @@ namespace singularis::solver
 
     Eigen::SparseMatrix<double> System::jacobian(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
+        const ExpressionTape &tape = compiled().jacobian;
+        double *buffer = scratch(tape.scratchSize() + jacobianEntries_.size());
+        double *values = buffer + tape.scratchSize();
+        tape.evaluate(x.data(), values, buffer);
         std::vector<Eigen::Triplet<double>> triplets;
         triplets.reserve(jacobianEntries_.size());
-        for (const auto &e : jacobianEntries_)
-            triplets.emplace_back(e.row, e.column, e.derivative.evaluate(x.data()));
+        for (std::size_t k = 0; k < jacobianEntries_.size(); ++k)
+            triplets.emplace_back(jacobianEntries_[k].row, jacobianEntries_[k].column, values[k]);
         Eigen::SparseMatrix<double> J(equations_.size(), variables_.size());
         J.setFromTriplets(triplets.begin(), triplets.end());
         return J;
@@ -90,9 +135,13 @@ namespace singularis::solver
 
     void System::denseJacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::MatrixXd &out) const
     {
+        const ExpressionTape &tape = compiled().jacobian;
+        double *buffer = scratch(tape.scratchSize() + jacobianEntries_.size());
+        double *values = buffer + tape.scratchSize();
+        tape.evaluate(x.data(), values, buffer);
         out.setZero(equations_.size(), variables_.size());
-        for (const auto &e : jacobianEntries_)
-            out(e.row, e.column) = e.derivative.evaluate(x.data());
+        for (std::size_t k = 0; k < jacobianEntries_.size(); ++k)
+            out(jacobianEntries_[k].row, jacobianEntries_[k].column) = values[k];
     }
 
     Eigen::VectorXd System::boxCentre() const

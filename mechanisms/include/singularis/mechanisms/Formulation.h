@@ -1,12 +1,14 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "singularis/solver/Expression.h"
+#include "singularis/solver/ExpressionTape.h"
 #include "singularis/solver/System.h"
 
 namespace singularis::mechanisms
@@ -41,7 +43,7 @@ namespace singularis::mechanisms
     {
         int rows = 0;
         int cols = 0;
-        std::vector<solver::Expression> entries;  ///< row-major rows × cols
+        std::vector<solver::Expression> entries;  ///< row-major rows × cols; call invalidate() after a change
         std::vector<std::string> columnNames;
         std::vector<int> outputColumns;   ///< u
         std::vector<int> inputColumns;    ///< v
@@ -51,10 +53,19 @@ namespace singularis::mechanisms
         {
             return entries[static_cast<std::size_t>(r) * cols + c];
         }
+        /** L(q), through a tape compiled on first use (thread-safe). */
         Eigen::MatrixXd evaluate(const Eigen::Ref<const Eigen::VectorXd> &q) const;
+        void evaluate(const Eigen::Ref<const Eigen::VectorXd> &q, Eigen::MatrixXd &L) const;
+        void invalidate()
+        {
+            tape_.reset();
+        }
         /** Columns y = (u, p) of L_y and z = (v, p) of L_z, Sect. 2.1. */
         std::vector<int> yColumns() const;
         std::vector<int> zColumns() const;
+
+    private:
+        mutable std::shared_ptr<const solver::ExpressionTape> tape_;
     };
 
     /** Φ(q) = 0 and L(q) of a mechanism (book Sect. 3.2), from either YAML form. */

@@ -90,6 +90,13 @@ namespace singularis::solver
             products, powers and quotients by a constant), else -1. A constant has degree 0. */
         int polynomialDegree() const;
 
+        /** \brief Identity of the shared node (null for constants): equal for copies of one
+            expression, so DAG walks can visit each shared node once. */
+        const void *id() const
+        {
+            return node_.get();
+        }
+
         Expression &operator+=(const Expression &other);
         Expression &operator-=(const Expression &other);
         Expression &operator*=(const Expression &other);

@@ -6,7 +6,10 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <memory>
+
 #include "singularis/solver/Expression.h"
+#include "singularis/solver/ExpressionTape.h"
 #include "singularis/solver/Interval.h"
 
 namespace singularis::solver
@@ -30,7 +33,10 @@ namespace singularis::solver
         This is the common currency of Singularis (architecture: mechanisms → System → solvers):
         the mechanism formulation of Sect. 3.2 produces one, and singularity or workspace systems
         (2.7), (2.8), (2.12)–(2.17), (4.15) are built by adding variables and equations to it.
-        The sparse Jacobian pattern is derived symbolically once, when an equation is added. */
+        The sparse Jacobian pattern is derived symbolically once, when an equation is added; f and
+        the Jacobian are evaluated through ExpressionTape programs compiled on first use (and
+        again after the system changes), which share common subexpressions. Evaluation is
+        thread-safe. */
     class System
     {
     public:
@@ -97,6 +103,13 @@ namespace singularis::solver
         Eigen::VectorXd boxCentre() const;
 
     private:
+        struct Compiled
+        {
+            ExpressionTape values;
+            ExpressionTape jacobian;
+        };
+        const Compiled &compiled() const;
+
         struct JacobianEntry
         {
             int row;
@@ -108,5 +121,6 @@ namespace singularis::solver
         std::vector<Equation> equations_;
         std::vector<Equation> inequalities_;
         std::vector<JacobianEntry> jacobianEntries_;
+        mutable std::shared_ptr<const Compiled> compiled_;  ///< null until first evaluation
     };
 }
