@@ -28,6 +28,9 @@ namespace singularis::solver
         long solutionBoxes = 0;
         long emptyBoxes = 0;
         bool complete = true;
+        long pendingBoxes = 0;   ///< boxes left unprocessed when a limit stopped the run
+        long lpsFailed = 0;      ///< LPs not proven optimal (their bounds were left unchanged)
+        long certifiedBoxes = 0; ///< solution boxes certified by Newton
     };
 
     /** A box approximation of a solution set (Sect. 3.3): the solution boxes over the variables of

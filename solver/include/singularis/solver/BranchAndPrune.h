@@ -23,6 +23,9 @@ namespace singularis::solver
             number of pending boxes (the CLI prints them on stderr). */
         std::function<void(const SolverStats &, long pending)> progress;
         double progressInterval = 0.5;
+        bool linearRelaxation = true;  ///< shrink with the LP relaxation after HC4 (else HC4 alone)
+        bool certify = true;           ///< run the Newton certification on every solution box
+        int lpIterationLimit = 10000;  ///< simplex iterations per LP; a stopped LP changes nothing
     };
 
     /** Encloses every solution of `system` (equations and inequalities) inside its variable box by
