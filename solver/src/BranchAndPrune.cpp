@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <thread>
 
@@ -37,6 +38,7 @@ namespace singularis::solver
             bool certified = false;
             long lps = 0;
             long lpsFailed = 0;
+            long lpIterations = 0;
         };
 
         /** The contractors and the branching rule: a pure function from a box to its outcome, so
@@ -73,6 +75,7 @@ namespace singularis::solver
                 std::vector<double> smear;
                 long lpsReported = 0;
                 long lpsFailedReported = 0;
+                long iterationsReported = 0;
             };
 
             Workspace createWorkspace() const
@@ -129,8 +132,10 @@ namespace singularis::solver
                     const auto &c = LinearRelaxation::counters(*ws.lp);
                     out.lps = c.lpsSolved - ws.lpsReported;
                     out.lpsFailed = c.lpsFailed - ws.lpsFailedReported;
+                    out.lpIterations = c.iterations - ws.iterationsReported;
                     ws.lpsReported = c.lpsSolved;
                     ws.lpsFailedReported = c.lpsFailed;
+                    ws.iterationsReported = c.iterations;
                     out.basis = LinearRelaxation::finalBasis(*ws.lp);
                 }
                 if (empty)
@@ -216,6 +221,7 @@ namespace singularis::solver
             SolverStats stats;
             int busy = 0;
             bool stop = false;
+            std::exception_ptr error;  ///< the first exception of a worker, rethrown by the caller
 
             bool finished() const
             {
@@ -242,11 +248,25 @@ namespace singularis::solver
                 ++search.busy;
                 ++search.stats.boxesProcessed;
                 lock.unlock();
-                Outcome out = pruner.process(std::move(next.box), next.basis, ws);
+                Outcome out;
+                try
+                {
+                    out = pruner.process(std::move(next.box), next.basis, ws);
+                }
+                catch (...)
+                {
+                    lock.lock();
+                    --search.busy;
+                    if (!search.error)
+                        search.error = std::current_exception();
+                    search.stop = true;
+                    break;
+                }
                 lock.lock();
                 --search.busy;
                 search.stats.lpsSolved += out.lps;
                 search.stats.lpsFailed += out.lpsFailed;
+                search.stats.lpIterations += out.lpIterations;
                 switch (out.type)
                 {
                     case Outcome::Type::Empty:
@@ -324,6 +344,8 @@ namespace singularis::solver
         }
         for (auto &w : workers)
             w.join();
+        if (search.error)
+            std::rethrow_exception(search.error);
 
         result.stats = search.stats;
         result.stats.pendingBoxes = static_cast<long>(search.pending.size());

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <cstdio>
-#include <cstdlib>
 
 #include <ClpFactorization.hpp>
 #include <ClpPrimalColumnDantzig.hpp>
@@ -98,7 +96,6 @@ namespace singularis::solver
                 RelaxationRow r;
                 r.row = static_cast<int>(rowLower_.size());
                 r.type = type;
-                r.w = w;
                 r.x = aux.first;
                 r.y = square ? -1 : aux.second;
                 rowColumn_.push_back(w);
@@ -137,22 +134,24 @@ namespace singularis::solver
                 element.push_back(e < rowStart_[fixedRows_] ? rowValue_[static_cast<std::size_t>(e)] : 1.0);
                 used[static_cast<std::size_t>(rowColumn_[static_cast<std::size_t>(e)])] = 1;
             }
-        std::vector<char> operand(columns_, 0);
+        // Variables whose bounds matter: the original ones, the operands of an auxiliary, and the
+        // auxiliaries of non-polynomial relations (their bounds feed HC4).
+        std::vector<char> matters(columns_, 0);
         for (std::size_t j = 0; j < static_cast<std::size_t>(n); ++j)
-            operand[j] = 1;
+            matters[j] = 1;
         for (std::size_t k = 0; k < form.auxiliaries().size(); ++k)
         {
             const AuxiliaryVariable &aux = form.auxiliaries()[k];
             const bool relaxed = aux.kind == AuxiliaryVariable::Kind::Square || aux.kind == AuxiliaryVariable::Kind::Bilinear;
             if (!relaxed)
-                operand[static_cast<std::size_t>(n) + k] = 1;  // its bounds feed HC4 through f
+                matters[static_cast<std::size_t>(n) + k] = 1;
             if (aux.first >= 0)
-                operand[static_cast<std::size_t>(aux.first)] = 1;
+                matters[static_cast<std::size_t>(aux.first)] = 1;
             if (aux.second >= 0)
-                operand[static_cast<std::size_t>(aux.second)] = 1;
+                matters[static_cast<std::size_t>(aux.second)] = 1;
         }
         for (std::size_t j = 0; j < columns_; ++j)
-            if (used[j] && (options_.allVariables || operand[j]))
+            if (used[j] && (options_.allVariables || matters[j]))
                 shrunk_.push_back(static_cast<int>(j));
         for (std::size_t i = 0; i < relaxation_.size(); ++i)
             allRows_.push_back(static_cast<int>(i));
@@ -412,9 +411,31 @@ namespace singularis::solver
                 continue;
             if (rows + kRounding * error + 1e-300 < columns)
                 return true;
-            if (getenv("BNP_RAYDBG")) fprintf(stderr, "o %g rows %.10g cols %.10g err %g\n", orientation, rows, columns, error);
         }
         return false;
+    }
+
+    bool LinearRelaxation::provenInfeasible(const Box &box, Workspace &ws) const
+    {
+        const auto verified = [&]
+        {
+            double *ray = ws.model.infeasibilityRay();
+            const bool proven = ray != nullptr && verifiedInfeasible(ray, box, ws);
+            delete[] ray;
+            return proven;
+        };
+        if (verified())
+            return true;
+        // The ray of a warm-started re-solve is not always a certificate; the ray of a cold
+        // dual simplex on a fresh copy (current box and rows) is, in practice.
+        ws.model = *template_;
+        ws.model.setLogLevel(0);
+        for (std::size_t j = 0; j < columns_; ++j)
+            ws.model.setColumnBounds(static_cast<int>(j), clpBound(box[j].lo), clpBound(box[j].hi));
+        buildRows(box, allRows_, ws);
+        ws.model.dual();
+        ++ws.counters.lpsSolved;
+        return ws.model.status() == 1 && verified();
     }
 
     Contraction LinearRelaxation::contract(Box &box, ContractorWorkspace &workspace) const
@@ -448,17 +469,77 @@ namespace singularis::solver
         return result;
     }
 
+    LinearRelaxation::Step LinearRelaxation::solve(int column, double sign, bool dual, Box &box, Workspace &ws) const
+    {
+        // CLP keeps its work areas and factorization between the LPs of one call (option 1);
+        // after an objective change alone the primal simplex restarts from the old
+        // factorization (option 2), after a change of rows or bounds the dual simplex does.
+        if (dual)
+            ws.model.dual(0, 1);
+        else
+            ws.model.primal(0, 3);
+        ++ws.counters.lpsSolved;
+        ws.counters.iterations += ws.model.getIterationCount();
+        const int status = ws.model.status();
+        if (status == 1)
+        {
+            if (provenInfeasible(box, ws))
+            {
+                ++ws.counters.infeasible;
+                return Step::Empty;
+            }
+            ++ws.counters.unverified;
+            return Step::Doubtful;
+        }
+        if (status != 0)
+        {
+            ++ws.counters.lpsFailed;
+            return Step::Failed;
+        }
+        Interval &x = box[static_cast<std::size_t>(column)];
+        const double bound = safeBound(column, sign, box, ws);
+        Step step = Step::Solved;
+        if (sign > 0.0)
+        {
+            if (bound > x.hi)
+                return Step::Empty;  // every point of the relaxation has x > hi
+            if (bound > x.lo)
+            {
+                x.lo = bound;
+                step = Step::Tightened;
+            }
+        }
+        else
+        {
+            if (-bound < x.lo)
+                return Step::Empty;
+            if (-bound < x.hi)
+            {
+                x.hi = -bound;
+                step = Step::Tightened;
+            }
+        }
+        // A bound already attained (nearly) by this LP point cannot move much: skip it.
+        const double *point = ws.model.primalColumnSolution();
+        for (int k : shrunk_)
+        {
+            const auto kk = static_cast<std::size_t>(k);
+            const double tolerance = options_.skipTolerance * box[kk].width();
+            if (point[k] <= box[kk].lo + tolerance)
+                ws.skipLower[kk] = 1;
+            if (point[k] >= box[kk].hi - tolerance)
+                ws.skipUpper[kk] = 1;
+        }
+        return step;
+    }
+
     Contraction LinearRelaxation::shrink(Box &box, Workspace &ws) const
     {
         bool changed = false;
-        // CLP keeps its work areas and factorization between the LPs of one call (option 1);
-        // after an objective change only, the primal simplex restarts from the old
-        // factorization (option 2). Rows or bounds changed: a full dual restart.
-        bool resolveDual = true;
+        bool resolveDual = true;  // rows or bounds changed since the last solve
         int objective = -1;
         for (int j : shrunk_)
         {
-            Interval &xj = box[static_cast<std::size_t>(j)];
             for (const double sign : {1.0, -1.0})
             {
                 // LP1 (sign +1) minimises x_j, LP2 (sign −1) minimises −x_j.
@@ -469,69 +550,17 @@ namespace singularis::solver
                     ws.model.setObjectiveCoefficient(objective, 0.0);
                 ws.model.setObjectiveCoefficient(j, sign);
                 objective = j;
-                if (resolveDual)
-                    ws.model.dual(0, getenv("BNP_NOKEEP") ? 0 : 1);
-                else
-                    ws.model.primal(0, getenv("BNP_NOKEEP") ? 0 : 3);
-                ++ws.counters.lpsSolved;
-                ws.counters.iterations += ws.model.getIterationCount();
-                const int status = ws.model.status();
-                if (status == 1)
-                {
-                    double *ray = ws.model.infeasibilityRay();
-                    const bool proven = ray != nullptr && verifiedInfeasible(ray, box, ws);
-                    delete[] ray;
-                    if (proven)
-                    {
-                        ++ws.counters.infeasible;
-                        return Contraction::Empty;
-                    }
-                    // Doubtful: keep the box as it is now, and stop relying on this model.
-                    ++ws.counters.unverified;
+                const Step step = solve(j, sign, resolveDual, box, ws);
+                if (step == Step::Empty)
+                    return Contraction::Empty;
+                if (step == Step::Doubtful)  // keep the box as it is now, stop relying on this model
                     return changed ? Contraction::Contracted : Contraction::Unchanged;
-                }
-                if (status != 0)
-                {
-                    ++ws.counters.lpsFailed;
-                    resolveDual = true;
-                    continue;
-                }
-                resolveDual = false;
-                const double bound = safeBound(j, sign, box, ws);
-                if (sign > 0.0)
-                {
-                    if (bound > xj.hi)
-                        return Contraction::Empty;  // every point of the relaxation has x_j > hi
-                    if (bound > xj.lo)
-                    {
-                        xj.lo = bound;
-                        changed = true;
-                    }
-                }
-                else
-                {
-                    if (-bound < xj.lo)
-                        return Contraction::Empty;
-                    if (-bound < xj.hi)
-                    {
-                        xj.hi = -bound;
-                        changed = true;
-                    }
-                }
-                // A bound already attained (nearly) by this LP point cannot move much: skip it.
-                const double *point = ws.model.primalColumnSolution();
-                for (int k : shrunk_)
-                {
-                    const auto kk = static_cast<std::size_t>(k);
-                    const double tolerance = options_.skipTolerance * box[kk].width();
-                    if (point[k] <= box[kk].lo + tolerance)
-                        ws.skipLower[kk] = 1;
-                    if (point[k] >= box[kk].hi - tolerance)
-                        ws.skipUpper[kk] = 1;
-                }
+                changed = changed || step == Step::Tightened;
+                resolveDual = step == Step::Failed;
             }
             // CUIK's progressive tightening: rebuild the rows of x_j once it has shrunk enough.
             const auto jj = static_cast<std::size_t>(j);
+            const Interval &xj = box[jj];
             if (xj.width() < (1.0 - options_.rebuildRatio) * ws.builtWidth[jj])
             {
                 ws.model.setColumnBounds(j, clpBound(xj.lo), clpBound(xj.hi));

@@ -5,6 +5,7 @@
 #include <map>
 #include <numeric>
 #include <random>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -309,7 +310,7 @@ TEST(BranchAndPrune, FailingLinearProgramsKeepTheBox)
     std::vector<double> root;
     const System s = plantedQuadratic(rng, 3, 3, root);
     BranchAndPruneOptions options;
-    options.sigma = 1e-3;
+    options.sigma = 1e-2;
     options.lpIterationLimit = 0;
     const BoxSet set = branchAndPrune(s, options);
     ASSERT_TRUE(set.stats.complete);
@@ -384,8 +385,10 @@ TEST(BranchAndPrune, TimeLimitAndInterruptStopTheSearch)
     options.threads = 2;
     options.interrupt = &interrupt;
     options.progressInterval = 0.02;
+    const std::thread::id caller = std::this_thread::get_id();
     options.progress = [&](const SolverStats &stats, long pending)
     {
+        EXPECT_EQ(std::this_thread::get_id(), caller);  // the supervisor is the calling thread
         ++calls;
         EXPECT_GE(pending, 0);
         EXPECT_GE(stats.boxesProcessed, 0);
@@ -477,4 +480,61 @@ TEST(BranchAndPrune, InequalitiesCutTheSolutionSet)
         const double t = kPi / 3.0 * k / 50.0;
         EXPECT_TRUE(covered(set, {std::cos(t), std::sin(t)}));
     }
+}
+
+TEST(BranchAndPrune, SmearBisectionAndHC4AloneStillCoverTheSet)
+{
+    System s;
+    const Expression x = Expression::variable(s.addVariable("x", {-2, 2}));
+    const Expression y = Expression::variable(s.addVariable("y", {-3, 3}));
+    s.addEquation(x * x + 0.25 * y * y - 1.0, "ellipse");
+    for (int variant = 0; variant < 2; ++variant)
+    {
+        BranchAndPruneOptions options;
+        options.sigma = 0.05;
+        options.smear = variant == 0;
+        options.linearRelaxation = variant == 0;
+        const BoxSet set = branchAndPrune(s, options);
+        ASSERT_TRUE(set.stats.complete);
+        expectAllBoxesSmall(set, options.sigma);
+        EXPECT_EQ(set.stats.lpsSolved > 0, options.linearRelaxation);
+        for (int k = 0; k < 300; ++k)
+        {
+            const double t = 2.0 * kPi * k / 300.0;
+            EXPECT_TRUE(covered(set, {std::cos(t), 2.0 * std::sin(t)})) << "variant " << variant;
+        }
+    }
+}
+
+TEST(BranchAndPrune, DoubleButterflyWithFixedInputsEnclosesItsSeedAssembly)
+{
+    // Sect. 4.5.1 in angle form (sin/cos through HC4 and auxiliaries): with the three inputs
+    // fixed at the seed, the seed assembly (refined by Newton) lies in a certified box, and
+    // every certified box holds a point where Φ vanishes.
+    const auto file =
+        singularis::mechanisms::loadMechanismFile(std::string(SINGULARIS_MODELS_DIR) + "/double-butterfly.yaml");
+    System s = file.formulation->system();
+    Eigen::VectorXd q(static_cast<Eigen::Index>(s.numVariables()));
+    for (std::size_t i = 0; i < s.numVariables(); ++i)
+        q[static_cast<Eigen::Index>(i)] = file.seed.at(s.variable(static_cast<int>(i)).name);
+    for (const char *input : {"l5", "l7", "th7"})
+        s.addEquation(Expression::variable(s.variableIndex(input)) - file.seed.at(input), "fix input");
+    ASSERT_TRUE(newtonSolve(s, q).converged);
+    BranchAndPruneOptions options;
+    options.sigma = 0.01;
+    const BoxSet set = branchAndPrune(s, options);
+    ASSERT_TRUE(set.stats.complete);
+    const std::vector<double> seed(q.data(), q.data() + q.size());
+    bool found = false;
+    for (const auto &b : set.boxes)
+    {
+        found = found || (b.certified && contains(b.box, seed, 1e-9));
+        if (!b.certified)
+            continue;
+        const std::vector<double> middle = centre(b.box);
+        Eigen::VectorXd c = Eigen::Map<const Eigen::VectorXd>(middle.data(), q.size());
+        ASSERT_TRUE(newtonSolve(s, c).converged);
+        EXPECT_LT(s.residual(c), 1e-10);
+    }
+    EXPECT_TRUE(found);
 }

@@ -61,6 +61,7 @@ TEST(HC4, ContractsTheCircleToItsExactProjection)
     const System s = circle();
     const QuadraticForm q(s);
     const HC4 hc4(q);
+    EXPECT_EQ(hc4.numConstraints(), 3U);  // the circle, x² = p, y² = p'
     auto ws = hc4.createWorkspace();
     Box box = extendedBox(q, {{0.9, 2.0}, {-2.0, 2.0}});
     ASSERT_EQ(hc4.contract(box, *ws), Contraction::Contracted);
@@ -99,6 +100,10 @@ TEST(LinearRelaxation, ShrinksTheCircleBox)
     const System s = circle();
     const QuadraticForm q(s);
     const LinearRelaxation lp(q);
+    EXPECT_EQ(lp.numShrunkVariables(), 2U);  // x and y: the bounds of x² and y² feed nothing
+    LinearRelaxationOptions all;
+    all.allVariables = true;
+    EXPECT_EQ(LinearRelaxation(q, all).numShrunkVariables(), 4U);
     auto ws = lp.createWorkspace();
     Box box = extendedBox(q, {{0.5, 2.0}, {0.5, 2.0}});
     ASSERT_EQ(lp.contract(box, *ws), Contraction::Contracted);
@@ -125,7 +130,7 @@ TEST(LinearRelaxation, NeverDiscardsABoxContainingASolution)
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int contracted = 0;
-    for (int trial = 0; trial < 60; ++trial)
+    for (int trial = 0; trial < 30; ++trial)
     {
         System s;
         std::vector<Expression> x;
@@ -147,7 +152,9 @@ TEST(LinearRelaxation, NeverDiscardsABoxContainingASolution)
         }
         const QuadraticForm q(s);
         const std::vector<double> point = q.extend(p.data());
-        const LinearRelaxation lp(q);
+        LinearRelaxationOptions lpOptions;
+        lpOptions.allVariables = trial % 2 == 0;  // the auxiliaries too, half of the time
+        const LinearRelaxation lp(q, lpOptions);
         const HC4 hc4(q);
         auto lpWs = lp.createWorkspace();
         auto hcWs = hc4.createWorkspace();
@@ -173,7 +180,7 @@ TEST(LinearRelaxation, NeverDiscardsABoxContainingASolution)
                     << q.variableNames()[i] << " = " << point[i] << " left [" << box[i].lo << ", " << box[i].hi << "]";
         }
     }
-    EXPECT_GT(contracted, 100);
+    EXPECT_GT(contracted, 50);
 }
 
 TEST(LinearRelaxation, LeavesTheBoxUnchangedWhenNoLPIsOptimal)

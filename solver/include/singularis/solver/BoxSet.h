@@ -30,6 +30,7 @@ namespace singularis::solver
         bool complete = true;
         long pendingBoxes = 0;   ///< boxes left unprocessed when a limit stopped the run
         long lpsFailed = 0;      ///< LPs not proven optimal (their bounds were left unchanged)
+        long lpIterations = 0;   ///< simplex iterations of all LPs
         long certifiedBoxes = 0; ///< solution boxes certified by Newton
     };
 

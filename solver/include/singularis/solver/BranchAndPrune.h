@@ -30,8 +30,18 @@ namespace singularis::solver
 
     /** Encloses every solution of `system` (equations and inequalities) inside its variable box by
         solution boxes of size ≤ σ (book Algorithm 3.1): the system is brought to the quadratic
-        canonical form (3.18)–(3.20); each box is shrunk by an interval HC4 contractor and by the
-        linear relaxation of Fig. 3.3 solved with CLP (LP1/LP2), then bisected. A box is never
-        discarded unless it provably holds no solution. */
+        canonical form (3.18)–(3.20) (QuadraticForm); each box is shrunk by the interval HC4
+        contractor, then repeatedly by the linear relaxation of Fig. 3.3 solved with CLP (LP1/LP2,
+        LinearRelaxation) followed by HC4, while the volume ratio stays ≤ ρ and the box is wider
+        than σ. A box whose widest side over the system's variables is ≤ σ is a solution box
+        (certified by Newton, NewtonCertification.h); any other is bisected at the midpoint of its
+        widest original variable (or of largest smear); auxiliaries are never bisected.
+
+        Boxes are processed depth first by `threads` workers (Sect. 3.3.4); the outcome of a box
+        depends on the box (and its parent's final LP basis) only, so the solution set is the same
+        for any thread count, and it is returned sorted lexicographically by lower corner. A limit
+        or the interrupt flag stops the run with stats.complete = false, keeping the solution boxes
+        found. A box is never discarded unless it provably holds no solution. An exception of a
+        worker is rethrown here. */
     BoxSet branchAndPrune(const System &system, const BranchAndPruneOptions &options);
 }

@@ -26,7 +26,9 @@ namespace singularis::solver
         the original box, or proves that there is none.
 
         contract() is const and writes only to its workspace, so one contractor serves all
-        threads, each with a workspace of its own; its result is a function of the box alone. */
+        threads, each with a workspace of its own; its result is a function of the box (and of
+        a warm start explicitly set in the workspace, if the contractor has one), never of the
+        boxes the workspace saw before. */
     class Contractor
     {
     public:

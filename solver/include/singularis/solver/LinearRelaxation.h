@@ -48,18 +48,22 @@ namespace singularis::solver
         The LP contains Λ(x) = 0, the linear inequalities, the box, the triangle relaxation of
         every p = x² (the chord and the tangents at both ends, Fig. 3.3a) and the McCormick
         tetrahedron of every b = x·y (Fig. 3.3b). LP1/LP2 minimise and maximise each variable
-        that occurs in a row (original and auxiliary) with CLP, on one ClpSimplex model per
-        contract() call, built from a template and re-solved from the previous basis (dual
-        simplex after the bounds or rows change, primal after an objective change); the rows of
-        a variable are rebuilt as soon as its bounds tighten.
+        that occurs in a row (original, and auxiliary when its bounds matter) with CLP, on one
+        ClpSimplex model per contract() call, copied from a template and re-solved from the
+        previous basis: the dual simplex after the bounds or rows change, the primal simplex
+        from the kept factorization after an objective change. The rows of a variable are
+        rebuilt as soon as its bounds tighten, and a bound that an earlier LP point of the call
+        (nearly) attains is not re-optimised.
 
         Never lose a solution: the new bound is not CLP's optimum but the Neumaier–Shcherbina
         lower bound yᵀb + Σ min(r_j l_j, r_j u_j), r = c − Aᵀy, computed from CLP's dual y with
         the exact rows of the relaxation and an allowance for rounding; it is valid for any y.
-        An LP that is not proven optimal leaves its bound unchanged, and a box is discarded only
-        when the bound crosses the opposite one or a Farkas ray returned by CLP is verified to
-        separate the rows from the box. Relaxation rows are loosened by a relative 1e-12 for
-        the rounding of their coefficients. */
+        An LP that is not proven optimal leaves its bound unchanged. A box is discarded only
+        when such a bound crosses the opposite one, or when a Farkas ray returned by CLP is
+        verified, in floating point with the same allowance, to separate the rows from the box
+        (the ray of the warm-started model, else that of a cold re-solve); an unverified
+        infeasibility keeps the box. The relaxation rows themselves are loosened by a relative
+        1e-12 for the rounding of their coefficients. */
     class LinearRelaxation final : public Contractor
     {
     public:
@@ -82,7 +86,7 @@ namespace singularis::solver
         /** The basis the last contract() through \e workspace ended with (empty if it solved no LP). */
         static const LPBasis &finalBasis(const ContractorWorkspace &workspace);
 
-        /** Number of LP columns that are shrunk (variables occurring in some row). */
+        /** Number of variables LP1/LP2 shrink (those occurring in a row, see allVariables). */
         std::size_t numShrunkVariables() const
         {
             return shrunk_.size();
@@ -94,7 +98,6 @@ namespace singularis::solver
         {
             int row = 0;
             int type = 0;   ///< square: 0 chord, 1 tangent at lo, 2 tangent at hi; bilinear: 0–3
-            int w = 0;      ///< the auxiliary
             int x = 0;
             int y = -1;     ///< bilinear only
             int xEntry = 0; ///< positions of the x and y coefficients in the CSR rows
@@ -103,6 +106,19 @@ namespace singularis::solver
 
         struct Workspace;
 
+        /** Outcome of one LP. */
+        enum class Step
+        {
+            Solved,     ///< optimal, the bound did not move
+            Tightened,  ///< optimal, the bound moved
+            Failed,     ///< not proven optimal: nothing changed
+            Empty,      ///< the box holds no solution (proven)
+            Doubtful    ///< CLP says infeasible, unverified: stop using this model
+        };
+
+        /** Solves min sign·x_column on the current model (dual or primal simplex) and applies the
+            safe bound to \e box. */
+        Step solve(int column, double sign, bool dual, Box &box, Workspace &ws) const;
         /** LP1/LP2 over the shrunk variables on the model prepared by contract(). */
         Contraction shrink(Box &box, Workspace &ws) const;
         /** Writes the relaxation rows of every auxiliary in \e list into the CSR copy and the
@@ -110,8 +126,11 @@ namespace singularis::solver
         void buildRows(const Box &box, const std::vector<int> &list, Workspace &ws) const;
         /** Neumaier–Shcherbina bound of min c_j·x_j (c_j = ±1); −∞ when nothing can be said. */
         double safeBound(int column, double sign, const Box &box, Workspace &ws) const;
-        /** True when the ray in ws proves the rows infeasible over the box. */
+        /** True when \e ray proves the rows infeasible over the box (a Farkas certificate). */
         bool verifiedInfeasible(const double *ray, const Box &box, Workspace &ws) const;
+        /** After CLP reported infeasibility: verifies its ray, else re-solves a fresh copy from
+            the slack basis and verifies that ray. */
+        bool provenInfeasible(const Box &box, Workspace &ws) const;
 
         LinearRelaxationOptions options_;
         std::size_t columns_ = 0;
