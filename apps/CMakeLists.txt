@@ -2,6 +2,12 @@ add_executable(singularis
   singularis.cpp
   src/CheckCommand.cpp
   src/SolveConfigCommand.cpp
+  src/OutputFile.cpp
+  src/SingularitiesCommand.cpp
+  src/Portrait.cpp
+  src/PortraitProjection.cpp
+  src/PortraitSvg.cpp
+  src/PortraitHtml.cpp
 )
 target_include_directories(singularis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(singularis PRIVATE singularis_mechanisms Boost::program_options nlohmann_json::nlohmann_json)

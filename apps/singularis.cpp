@@ -13,7 +13,8 @@ namespace
         "usage: singularis COMMAND [ARGS]\n"
         "commands:\n"
         "  check FILE.yaml                          validate a mechanism and print its summary\n"
-        "  solve-config FILE.yaml --inputs n=v,...  [--seed n=v,...]  solve the position analysis (JSON)\n";
+        "  solve-config FILE.yaml --inputs n=v,...  [--seed n=v,...]  solve the position analysis (JSON)\n"
+        "  singularities FILE.yaml --set SET --sigma S --out BOXES.json [...]  box approximation of a singularity set\n";
 }
 
 int main(int argc, char **argv)
@@ -22,6 +23,7 @@ int main(int argc, char **argv)
     const std::map<std::string, int (*)(const std::vector<std::string> &)> commands = {
         {"check", &checkCommand},
         {"solve-config", &solveConfigCommand},
+        {"singularities", &singularitiesCommand},
     };
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
     {

@@ -7,6 +7,11 @@ add_library(singularis_mechanisms
   src/Kinematics.cpp
   src/YamlReader.cpp
   src/MechanismFile.cpp
+  src/SingularitySet.cpp
+  src/SingularitySystem.cpp
+  src/SingularityClassification.cpp
+  src/BoxClustering.cpp
+  src/SingularPoints.cpp
 )
 target_include_directories(singularis_mechanisms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(singularis_mechanisms PUBLIC singularis_solver yaml-cpp)

@@ -16,4 +16,7 @@ namespace singularis::apps
 
     /** `singularis solve-config FILE.yaml --inputs name=value,... [--seed name=value,...]`. */
     int solveConfigCommand(const std::vector<std::string> &args);
+
+    /** `singularis singularities FILE.yaml --set SET --sigma S --out boxes.json [...]` (SingularitiesCommand.cpp). */
+    int singularitiesCommand(const std::vector<std::string> &args);
 }

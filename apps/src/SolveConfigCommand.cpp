@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "OutputFile.h"
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/mechanisms/MechanismFile.h"
 
@@ -12,14 +13,6 @@ namespace po = boost::program_options;
 
 namespace singularis::apps
 {
-    namespace
-    {
-        nlohmann::json number(double v)
-        {
-            return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-        }
-    }
-
     int solveConfigCommand(const std::vector<std::string> &args)
     {
         const char *usage = "usage: singularis solve-config FILE.yaml --inputs name=value,... [--seed name=value,...]";
@@ -74,18 +67,18 @@ namespace singularis::apps
         out["converged"] = c.converged;
         out["coordinates"] = nlohmann::json::object();
         for (const auto &[name, value] : f.coordinateValues(c.q, false))
-            out["coordinates"][name] = number(value);
+            out["coordinates"][name] = jsonNumber(value);
         out["output"] = nlohmann::json::object();
         for (const auto &[name, value] : f.coordinateValues(c.q, true))
-            out["output"][name] = number(value);
+            out["output"][name] = jsonNumber(value);
         out["variables"] = nlohmann::json::object();
         for (std::size_t i = 0; i < f.system().numVariables(); ++i)
-            out["variables"][f.system().variable(static_cast<int>(i)).name] = number(c.q[static_cast<Eigen::Index>(i)]);
-        out["residual"] = number(c.residual);
-        out["det_Ly"] = v.hasLy ? number(v.detLy) : nlohmann::json(nullptr);
-        out["det_Lz"] = v.hasLz ? number(v.detLz) : nlohmann::json(nullptr);
-        out["sigma_min_Ly"] = v.hasLy ? number(v.sigmaMinLy) : nlohmann::json(nullptr);
-        out["sigma_min_Lz"] = v.hasLz ? number(v.sigmaMinLz) : nlohmann::json(nullptr);
+            out["variables"][f.system().variable(static_cast<int>(i)).name] = jsonNumber(c.q[static_cast<Eigen::Index>(i)]);
+        out["residual"] = jsonNumber(c.residual);
+        out["det_Ly"] = v.hasLy ? jsonNumber(v.detLy) : nlohmann::json(nullptr);
+        out["det_Lz"] = v.hasLz ? jsonNumber(v.detLz) : nlohmann::json(nullptr);
+        out["sigma_min_Ly"] = v.hasLy ? jsonNumber(v.sigmaMinLy) : nlohmann::json(nullptr);
+        out["sigma_min_Lz"] = v.hasLz ? jsonNumber(v.sigmaMinLz) : nlohmann::json(nullptr);
         std::cout << out.dump(2) << std::endl;
         if (!c.converged)
         {

@@ -10,36 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "../mechanisms/TestModels.h"
+#include "CliRunner.h"
 
-namespace
-{
-    struct CliRun
-    {
-        int status;
-        std::string out;
-        std::string err;
-    };
-
-    CliRun runCli(const std::string &arguments)
-    {
-        // One stderr file per process: ctest runs the tests of this file in parallel processes.
-        const std::string errFile = testing::TempDir() + "/singularis_cli_stderr_" + std::to_string(getpid()) + ".txt";
-        const std::string command = std::string(SINGULARIS_CLI) + " " + arguments + " 2>" + errFile;
-        CliRun r{0, {}, {}};
-        FILE *pipe = popen(command.c_str(), "r");
-        std::array<char, 4096> buffer{};
-        while (std::fgets(buffer.data(), buffer.size(), pipe))
-            r.out += buffer.data();
-        const int status = pclose(pipe);
-        r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        FILE *err = std::fopen(errFile.c_str(), "r");
-        while (err && std::fgets(buffer.data(), buffer.size(), err))
-            r.err += buffer.data();
-        if (err)
-            std::fclose(err);
-        return r;
-    }
-}
+using singularis::test::CliRun;
+using singularis::test::runCli;
 
 TEST(Cli, CheckSucceedsOnEveryBundledModel)
 {

@@ -1,0 +1,270 @@
+// End-to-end tests of `singularis singularities`: the JSON files, the portraits, bad flags,
+// limits and Ctrl-C.
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../mechanisms/TestModels.h"
+#include "CliRunner.h"
+
+namespace fs = std::filesystem;
+using singularis::test::CliRun;
+using singularis::test::runCli;
+using singularis::test::readText;
+
+namespace
+{
+    /** A fresh directory per test (tests of this file run in parallel processes). */
+    std::string scratch()
+    {
+        const auto *info = testing::UnitTest::GetInstance()->current_test_info();
+        const fs::path dir = fs::path(testing::TempDir()) / ("singularities_" + std::string(info->name()) + "_" +
+                                                             std::to_string(getpid()));
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        return dir.string();
+    }
+
+    /** Minimal XML well-formedness: balanced, properly nested elements with quoted attributes;
+        returns the root element's name, or "" when malformed. */
+    std::string xmlRoot(const std::string &text, int &elements)
+    {
+        std::vector<std::string> stack;
+        std::string root;
+        elements = 0;
+        for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i + 1))
+        {
+            if (text.compare(i, 2, "<?") == 0 || text.compare(i, 2, "<!") == 0)
+                continue;
+            const std::size_t end = text.find('>', i);
+            if (end == std::string::npos)
+                return "";
+            std::string tag = text.substr(i + 1, end - i - 1);
+            if (std::count(tag.begin(), tag.end(), '"') % 2 != 0)
+                return "";
+            if (tag[0] == '/')
+            {
+                if (stack.empty() || stack.back() != tag.substr(1))
+                    return "";
+                stack.pop_back();
+                continue;
+            }
+            const bool selfClosing = tag.back() == '/';
+            const std::string name = tag.substr(0, tag.find_first_of(" \t\n/"));
+            ++elements;
+            if (root.empty())
+                root = name;
+            else if (stack.empty())
+                return "";  // a second root
+            if (!selfClosing)
+                stack.push_back(name);
+        }
+        return stack.empty() ? root : "";
+    }
+
+    std::size_t count(const std::string &text, const std::string &what)
+    {
+        std::size_t n = 0;
+        for (std::size_t i = text.find(what); i != std::string::npos; i = text.find(what, i + 1))
+            ++n;
+        return n;
+    }
+
+    const std::string kSlider = singularis::test::modelPath("three-slider");
+}
+
+TEST(SingularitiesCli, ForwardSetOfTheThreeSliderWritesBoxesAndPoints)
+{
+    const std::string dir = scratch();
+    const CliRun r = runCli("singularities " + kSlider + " --set forward --sigma 0.01 --out " + dir +
+                            "/boxes.json --points " + dir + "/points.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("solution boxes in"), std::string::npos) << r.err;
+    const auto boxes = nlohmann::json::parse(readText(dir + "/boxes.json"));
+    EXPECT_EQ(boxes["set"], "forward");
+    EXPECT_EQ(boxes["variables"], (std::vector<std::string>{"yA", "yB", "xC", "lambda1", "lambda2"}));
+    ASSERT_FALSE(boxes["boxes"].empty());
+    for (const auto &b : boxes["boxes"])
+    {
+        ASSERT_EQ(b["lo"].size(), 5u);
+        ASSERT_EQ(b["hi"].size(), 5u);
+        for (int i = 0; i < 5; ++i)
+        {
+            EXPECT_LE(b["lo"][i].get<double>(), b["hi"][i].get<double>());
+            EXPECT_LE(b["hi"][i].get<double>() - b["lo"][i].get<double>(), 0.01 + 1e-12);
+        }
+        EXPECT_TRUE(b["certified"].is_boolean());
+    }
+    const auto &stats = boxes["stats"];
+    for (const char *key : {"time_s", "boxes_processed", "lps_solved", "solution_boxes", "empty_boxes"})
+        EXPECT_TRUE(stats[key].is_number()) << key;
+    EXPECT_EQ(stats["complete"], true);
+    EXPECT_EQ(stats["solution_boxes"].get<std::size_t>(), boxes["boxes"].size());
+
+    const auto points = nlohmann::json::parse(readText(dir + "/points.json"));
+    int representatives = 0, rpm = 0, iim = 0;
+    for (const auto &p : points["points"])
+    {
+        EXPECT_TRUE(p["coordinates"].contains("yA") && p["coordinates"].contains("xC")) << p;
+        EXPECT_TRUE(p["output"].contains("yB")) << p;
+        EXPECT_LT(p["residual"].get<double>(), 1e-9);
+        EXPECT_LT(p["sigma_min_Ly"].get<double>(), 1e-6);
+        EXPECT_TRUE(p["sigma_min_Lz"].is_number());
+        const auto types = p["types"].get<std::vector<std::string>>();
+        ASSERT_FALSE(types.empty());
+        EXPECT_EQ(types[0], "forward");
+        representatives += p["representative"].get<bool>() ? 1 : 0;
+        rpm += std::count(types.begin(), types.end(), "RPM");
+        iim += std::count(types.begin(), types.end(), "IIM");
+    }
+    EXPECT_EQ(representatives, 6);
+    EXPECT_EQ(points["clusters"], 6);
+    EXPECT_EQ(rpm, 4);
+    EXPECT_EQ(iim, 2);
+    EXPECT_FALSE(fs::exists(dir + "/boxes.json.tmp"));
+}
+
+TEST(SingularitiesCli, PointsWithoutOutputsHaveNullSigmaMinLz)
+{
+    const std::string dir = scratch();
+    // The sinusoid has inputs only; its forward set is a curve: limit the run.
+    const CliRun r = runCli("singularities " + singularis::test::modelPath("sinusoid") +
+                            " --set forward --sigma 0.5 --max-boxes 300 --quiet --out " + dir + "/b.json --points " + dir +
+                            "/p.json --max-points 5");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto points = nlohmann::json::parse(readText(dir + "/p.json"));
+    ASSERT_FALSE(points["points"].empty());
+    EXPECT_LE(points["points"].size(), 5u);
+    for (const auto &p : points["points"])
+    {
+        EXPECT_TRUE(p["sigma_min_Lz"].is_null());
+        EXPECT_TRUE(p["sigma_min_Ly"].is_number());
+        EXPECT_TRUE(p["output"].empty());
+    }
+}
+
+TEST(SingularitiesCli, TwoNamePortraitIsAWellFormedSvg)
+{
+    const std::string dir = scratch();
+    const CliRun r = runCli("singularities " + kSlider + " --set inverse --sigma 0.01 --quiet --out " + dir +
+                            "/b.json --plot yA,xC --svg " + dir + "/p.svg");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string svg = readText(dir + "/p.svg");
+    int elements = 0;
+    EXPECT_EQ(xmlRoot(svg, elements), "svg");
+    const auto boxes = nlohmann::json::parse(readText(dir + "/b.json"));
+    EXPECT_EQ(count(svg, "class=\"panel\""), 1u);
+    EXPECT_GE(count(svg, "<rect "), boxes["boxes"].size() + 1);  // boxes, frame
+    EXPECT_NE(svg.find(">yA</text>"), std::string::npos);
+    EXPECT_NE(svg.find(">xC</text>"), std::string::npos);
+    EXPECT_NE(svg.find("#1f77b4"), std::string::npos);  // inverse: blue (Sect. 3.4)
+    EXPECT_FALSE(fs::exists(dir + "/p.html"));
+}
+
+TEST(SingularitiesCli, ThreeNamePortraitHasThreeViewsAndASelfContainedViewer)
+{
+    const std::string dir = scratch();
+    const CliRun r = runCli("singularities " + kSlider + " --set cspace --sigma 0.1 --quiet --out " + dir +
+                            "/b.json --plot yA,yB,xC --svg " + dir + "/p.svg");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string svg = readText(dir + "/p.svg");
+    int elements = 0;
+    EXPECT_EQ(xmlRoot(svg, elements), "svg");
+    EXPECT_EQ(count(svg, "class=\"panel\""), 3u);
+    const std::string html = readText(dir + "/p.html");
+    ASSERT_FALSE(html.empty());
+    EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+    EXPECT_NE(html.find("<canvas"), std::string::npos);
+    EXPECT_NE(html.find("<script>"), std::string::npos);
+    EXPECT_NE(html.find("\"axes\""), std::string::npos);
+    EXPECT_EQ(html.find("http"), std::string::npos);  // no external resources
+    EXPECT_EQ(html.find("src="), std::string::npos);
+    EXPECT_NE(html.find("</html>"), std::string::npos);
+}
+
+TEST(SingularitiesCli, BadFlagsExitWithCode2AndWriteNothing)
+{
+    const std::string dir = scratch();
+    const std::string out = " --out " + dir + "/b.json";
+    struct Case
+    {
+        std::string arguments;
+        std::string message;
+    };
+    const Case cases[] = {
+        {kSlider + " --set sideways --sigma 0.1" + out, "unknown singularity set 'sideways'"},
+        {kSlider + " --set forward --sigma 0" + out, "--sigma must be a positive number"},
+        {kSlider + " --set forward --sigma -1" + out, "--sigma must be a positive number"},
+        {kSlider + " --set forward --sigma 0.1 --epsilon 0" + out, "--epsilon must be a positive number"},
+        {kSlider + " --set forward --sigma 0.1 --threads -1" + out, "--threads must be at least 1"},
+        {kSlider + " --set forward --sigma abc" + out, "sigma"},
+        {kSlider + " --set forward --sigma 0.1 --plot yA --svg " + dir + "/p.svg" + out, "2 or 3 comma-separated names"},
+        {kSlider + " --set forward --sigma 0.1 --plot yA,yB,xC,yA --svg " + dir + "/p.svg" + out, "2 or 3"},
+        {kSlider + " --set forward --sigma 0.1 --plot yA,nope --svg " + dir + "/p.svg" + out, "'nope' is neither"},
+        {kSlider + " --set forward --sigma 0.1 --plot yA,xC" + out, "--plot needs --svg"},
+        {kSlider + " --set forward --sigma 0.1 --svg " + dir + "/p.svg" + out, "--svg needs --plot"},
+        {kSlider + " --set forward --sigma 0.1 --fix qq=1" + out, "unknown coordinate 'qq'"},
+        {kSlider + " --set forward" + out, "sigma"},
+        {kSlider + " --set forward --sigma 0.1", "out"},
+        {singularis::test::modelPath("sinusoid") + " --set inverse --sigma 0.1" + out,
+         "inverse singularities need outputs: the file has none"},
+        {dir + "/missing.yaml --set forward --sigma 0.1" + out, "missing.yaml"},
+    };
+    for (const Case &c : cases)
+    {
+        const CliRun r = runCli("singularities " + c.arguments);
+        EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\n" << r.err;
+    }
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(SingularitiesCli, ALimitStopsTheRunAndStillWritesTheBoxes)
+{
+    const std::string dir = scratch();
+    const CliRun r = runCli("singularities " + kSlider + " --set cspace --sigma 0.001 --max-boxes 5 --quiet --out " + dir +
+                            "/b.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto boxes = nlohmann::json::parse(readText(dir + "/b.json"));
+    EXPECT_EQ(boxes["stats"]["complete"], false);
+    EXPECT_EQ(boxes["stats"]["interrupted"], false);
+    EXPECT_LE(boxes["stats"]["boxes_processed"].get<long>(), 5 + 2);
+}
+
+TEST(SingularitiesCli, CtrlCStopsTheRunAndStillWritesWhatWasFound)
+{
+    const std::string dir = scratch();
+    const std::string out = dir + "/b.json";
+    const std::string model = singularis::test::modelPath("three-rrr");
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+        std::freopen("/dev/null", "w", stderr);
+        execl(SINGULARIS_CLI, SINGULARIS_CLI, "singularities", model.c_str(), "--set", "forward", "--sigma", "0.005",
+              "--out", out.c_str(), static_cast<char *>(nullptr));
+        std::_Exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    kill(child, SIGINT);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const auto boxes = nlohmann::json::parse(readText(out));
+    EXPECT_EQ(boxes["stats"]["complete"], false);
+    EXPECT_EQ(boxes["stats"]["interrupted"], true);
+    EXPECT_FALSE(fs::exists(out + ".tmp"));
+}
