@@ -3,7 +3,9 @@ add_executable(singularis
   src/CheckCommand.cpp
   src/SolveConfigCommand.cpp
   src/OutputFile.cpp
+  src/PlanCommand.cpp
   src/SingularitiesCommand.cpp
+  src/DemoCommand.cpp
   src/Portrait.cpp
   src/PortraitProjection.cpp
   src/PortraitSvg.cpp
@@ -11,3 +13,5 @@ add_executable(singularis
 )
 target_include_directories(singularis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(singularis PRIVATE singularis_mechanisms Boost::program_options nlohmann_json::nlohmann_json)
+target_link_libraries(singularis PRIVATE singularis_plugins singularis_planners)
+target_compile_definitions(singularis PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models")

@@ -14,7 +14,9 @@ namespace
         "commands:\n"
         "  check FILE.yaml                          validate a mechanism and print its summary\n"
         "  solve-config FILE.yaml --inputs n=v,...  [--seed n=v,...]  solve the position analysis (JSON)\n"
-        "  singularities FILE.yaml --set SET --sigma S --out BOXES.json [...]  box approximation of a singularity set\n";
+        "  plan PROBLEM.yaml --out PATH.json [--planner P] [--time-limit T] [--seed S] [--svg F]  singularity-free path\n"
+        "  singularities FILE.yaml --set SET --sigma S --out BOXES.json [...]  box approximation of a singularity set\n"
+        "  demo [--problem PROBLEM.yaml] [--out-dir DIR]  a singularity set, a path around it, an SVG of both\n";
 }
 
 int main(int argc, char **argv)
@@ -23,7 +25,9 @@ int main(int argc, char **argv)
     const std::map<std::string, int (*)(const std::vector<std::string> &)> commands = {
         {"check", &checkCommand},
         {"solve-config", &solveConfigCommand},
+        {"plan", &planCommand},
         {"singularities", &singularitiesCommand},
+        {"demo", &demoCommand},
     };
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
     {

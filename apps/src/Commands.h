@@ -17,6 +17,13 @@ namespace singularis::apps
     /** `singularis solve-config FILE.yaml --inputs name=value,... [--seed name=value,...]`. */
     int solveConfigCommand(const std::vector<std::string> &args);
 
+    /** `singularis plan PROBLEM.yaml --out path.json [--planner P] [--time-limit T] [--seed S] [--svg F]` (PlanCommand.cpp). */
+    int planCommand(const std::vector<std::string> &args);
+
     /** `singularis singularities FILE.yaml --set SET --sigma S --out boxes.json [...]` (SingularitiesCommand.cpp). */
     int singularitiesCommand(const std::vector<std::string> &args);
+
+    /** `singularis demo [--problem PROBLEM.yaml] [...]`: the watched singularity set of a planning
+        problem (bundled: the sinusoid of Sect. 5.4), a path around it, and an SVG of both (DemoCommand.cpp). */
+    int demoCommand(const std::vector<std::string> &args);
 }

@@ -1,0 +1,502 @@
+#include "PlanCommand.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <queue>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <Eigen/LU>
+#include <boost/program_options.hpp>
+#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "Commands.h"
+#include "OutputFile.h"
+#include "singularis/mechanisms/Kinematics.h"
+#include "singularis/planners/AtlasPlanner.h"
+#include "singularis/plugins/PluginRegistry.h"
+#include "singularis/state_spaces/CSpaceConstraint.h"
+#include "singularis/state_spaces/VelocityDeterminant.h"
+
+namespace po = boost::program_options;
+
+namespace singularis::apps
+{
+    namespace
+    {
+        /** The two plotted named coordinates: `plot`, else two outputs, else the first two inputs,
+            else the first two coordinates. */
+        std::vector<int> plotCoordinates(const planners::PlanningProblem &problem)
+        {
+            const mechanisms::Formulation &f = *problem.file.formulation;
+            std::vector<std::string> names = problem.plot;
+            if (names.empty())
+                names = f.outputNames().size() >= 2 ? f.outputNames() : f.inputNames();
+            std::vector<int> indices;
+            for (const auto &n : names)
+                if (indices.size() < 2)
+                    indices.push_back(f.coordinateIndex(n));
+            for (int i = 0; indices.size() < 2 && i < static_cast<int>(f.coordinates().size()); ++i)
+                if (std::find(indices.begin(), indices.end(), i) == indices.end())
+                    indices.push_back(i);
+            return indices;
+        }
+
+        /** Newton on Φ, `fixed` and two plotted coordinates set to (u, v): the configuration at a
+            point of the plot plane, near `q`. Only for Value and Angle coordinates. */
+        class PlotInverse
+        {
+        public:
+            PlotInverse(const planners::PlanningProblem &problem, const std::vector<int> &plot)
+              : formulation_(*problem.file.formulation)
+              , equations_(problem.file.formulation, planners::fixedEquations(problem),
+                           problem.avoid.value_or(problem.file.formulation->hasInputs() ? state_spaces::Avoid::Forward
+                                                                                        : state_spaces::Avoid::Inverse))
+              , plot_(plot)
+            {
+                const int nq = equations_.configurationDimension();
+                usable_ = equations_.configurationEquations() + 2 == nq;
+                for (int k = 0; k < 2 && usable_; ++k)
+                {
+                    const auto &c = formulation_.coordinates()[plot_[k]];
+                    usable_ = c.type != mechanisms::NamedCoordinate::Type::Orientation;
+                    Row row;
+                    row.angle = c.type == mechanisms::NamedCoordinate::Type::Angle;
+                    row.value = row.angle ? c.sine : c.value;
+                    row.other = row.angle ? c.cosine : solver::Expression();
+                    for (int v = 0; v < nq; ++v)
+                    {
+                        row.dValue.push_back(row.value.derivative(v));
+                        row.dOther.push_back(row.other.derivative(v));
+                    }
+                    rows_.push_back(std::move(row));
+                }
+            }
+
+            bool usable() const
+            {
+                return usable_;
+            }
+
+            /** Solves in place; false when Newton does not converge. */
+            bool solve(double u, double v, Eigen::VectorXd &q) const
+            {
+                const int nq = equations_.configurationDimension(), ne = equations_.configurationEquations();
+                Eigen::VectorXd f(nq);
+                Eigen::MatrixXd J(nq, nq);
+                const double target[2] = {u, v};
+                for (int iteration = 0; iteration < 25; ++iteration)
+                {
+                    equations_.function(q, f.head(ne));
+                    J.setZero();
+                    equations_.jacobian(q, J.topRows(ne));
+                    for (int k = 0; k < 2; ++k)
+                    {
+                        const Row &r = rows_[k];
+                        // Value: c(q) − t; angle: sin(θ − t) = s cos t − c sin t.
+                        const double a = r.angle ? std::cos(target[k]) : 1.0, b = r.angle ? std::sin(target[k]) : 0.0;
+                        f[ne + k] = a * r.value.evaluate(q.data()) - b * r.other.evaluate(q.data()) - (r.angle ? 0.0 : target[k]);
+                        for (int c = 0; c < nq; ++c)
+                            J(ne + k, c) = a * r.dValue[c].evaluate(q.data()) - b * r.dOther[c].evaluate(q.data());
+                    }
+                    if (!f.allFinite())
+                        return false;
+                    if (f.lpNorm<Eigen::Infinity>() < 1e-10)
+                        return true;
+                    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
+                    const Eigen::VectorXd step = lu.solve(f);
+                    if (!step.allFinite())
+                        return false;
+                    for (int c = 0; c < nq; ++c)  // stay near the seed: no step over a quarter of a range
+                        if (std::abs(step[c]) > 0.25 * formulation_.system().variable(c).range.width())
+                            return false;
+                    q -= step;
+                }
+                return false;
+            }
+
+            double determinant(const Eigen::VectorXd &q) const
+            {
+                return equations_.determinant(q);
+            }
+
+        private:
+            struct Row
+            {
+                bool angle = false;
+                solver::Expression value;  ///< the value, or the sine of an angle
+                solver::Expression other;  ///< the cosine of an angle
+                std::vector<solver::Expression> dValue, dOther;
+            };
+            const mechanisms::Formulation &formulation_;
+            state_spaces::CSpaceConstraint equations_;
+            std::vector<int> plot_;
+            std::vector<Row> rows_;
+            bool usable_ = false;
+        };
+
+        struct Plane
+        {
+            double x0, x1, y0, y1;
+            double px(double x) const
+            {
+                return 60.0 + 700.0 * (x - x0) / (x1 - x0);
+            }
+            double py(double y) const
+            {
+                return 760.0 - 700.0 * (y - y0) / (y1 - y0);
+            }
+        };
+    }
+
+    nlohmann::json planJson(const planners::PlanningProblem &problem, const planners::PlanningContext &context,
+                            const PlanReport &report)
+    {
+        const mechanisms::Formulation &f = *problem.file.formulation;
+        const state_spaces::MechanismConstraint &c = *context.constraint;
+        const int nq = c.configurationDimension();
+        nlohmann::json out;
+        out["status"] = report.status;
+        out["planner"] = report.planner;
+        out["mechanism"] = problem.file.name;
+        out["states"] = nlohmann::json::array();
+        out["det_Ly"] = nlohmann::json::array();
+        if (f.hasOutputs())
+            out["det_Lz"] = nlohmann::json::array();
+        // det L_y and det L_z by LU (VelocityDeterminant), where the blocks are square.
+        const mechanisms::VelocityEquation &L = f.velocity();
+        std::optional<state_spaces::VelocityDeterminant> detLy, detLz;
+        if (f.hasInputs() && static_cast<int>(L.yColumns().size()) == L.rows)
+            detLy.emplace(L, L.yColumns(), nq);
+        if (f.hasOutputs() && static_cast<int>(L.zColumns().size()) == L.rows)
+            detLz.emplace(L, L.zColumns(), nq);
+        double residual = 0.0, length = 0.0;
+        int signChanges = 0;
+        double previousDet = 0.0;
+        Eigen::VectorXd F(c.getCoDimension());
+        for (std::size_t k = 0; k < report.states.size(); ++k)
+        {
+            const Eigen::VectorXd &x = report.states[k];
+            const Eigen::VectorXd q = x.head(nq);
+            nlohmann::json state = nlohmann::json::object();
+            for (const bool outputs : {false, true})
+                for (const auto &[name, value] : f.coordinateValues(q, outputs))
+                    state[name] = jsonNumber(value);
+            if (problem.avoid)
+                state["b"] = jsonNumber(x[nq]);
+            out["states"].push_back(state);
+            const double dy = detLy ? detLy->value(q) : std::nan("");
+            out["det_Ly"].push_back(jsonNumber(dy));
+            if (f.hasOutputs())
+                out["det_Lz"].push_back(detLz ? jsonNumber(detLz->value(q)) : nlohmann::json(nullptr));
+            if (k > 0 && dy * previousDet < 0.0)
+                ++signChanges;
+            previousDet = dy;
+            c.function(x, F);
+            residual = std::max(residual, F.lpNorm<Eigen::Infinity>());
+            if (k > 0)
+                length += (x - report.states[k - 1]).norm();
+        }
+        out["residual_max"] = report.states.empty() ? nlohmann::json(nullptr) : jsonNumber(residual);
+        out["length"] = report.states.empty() ? nlohmann::json(nullptr) : jsonNumber(length);
+        out["det_Ly_sign_changes"] = signChanges;
+        out["charts"] = report.charts;
+        out["time_s"] = report.seconds;
+        return out;
+    }
+
+    std::string planSvg(const planners::PlanningProblem &problem, const planners::PlanningContext &context,
+                        const PlanReport &report, const planners::Atlas *atlas,
+                        const std::vector<ProjectedBox> &singularityBoxes)
+    {
+        const mechanisms::Formulation &f = *problem.file.formulation;
+        const int nq = context.constraint->configurationDimension();
+        const std::vector<int> plot = plotCoordinates(problem);
+        auto project = [&](const Eigen::VectorXd &x) {
+            return Eigen::Vector2d(f.coordinateValue(plot[0], x.head(nq)), f.coordinateValue(plot[1], x.head(nq)));
+        };
+
+        // Chart polygons (2-D manifolds: the vertices of P_i around the centre) and centres.
+        std::vector<std::vector<Eigen::Vector2d>> polygons;
+        std::vector<Eigen::Vector2d> centres;
+        if (atlas)
+            for (std::size_t i = 0; i < atlas->chartCount(); ++i)
+            {
+                const planners::Chart &chart = atlas->chart(static_cast<int>(i));
+                centres.push_back(project(chart.centre()));
+                if (chart.basis().cols() != 2)
+                    continue;
+                std::vector<Eigen::VectorXd> vertices;
+                for (std::size_t v = 0; v < chart.domain().vertexCount(); ++v)
+                    vertices.push_back(chart.domain().vertex(v));
+                std::sort(vertices.begin(), vertices.end(), [](const Eigen::VectorXd &a, const Eigen::VectorXd &b) {
+                    return std::atan2(a[1], a[0]) < std::atan2(b[1], b[0]);
+                });
+                std::vector<Eigen::Vector2d> polygon;
+                for (const auto &s : vertices)
+                    polygon.push_back(project(chart.tangentPoint(s)));
+                polygons.push_back(std::move(polygon));
+            }
+        std::vector<Eigen::Vector2d> path;
+        for (const auto &x : report.states)
+            path.push_back(project(x));
+        const Eigen::Vector2d start = project(context.start), goal = project(context.goal);
+
+        Eigen::Vector2d lo = start.cwiseMin(goal), hi = start.cwiseMax(goal);
+        for (const auto *set : {&centres, &path})
+            for (const auto &p : *set)
+                if (p.allFinite())
+                {
+                    lo = lo.cwiseMin(p);
+                    hi = hi.cwiseMax(p);
+                }
+        for (const ProjectedBox &b : singularityBoxes)
+        {
+            const Eigen::Vector2d centre(b[0].mid(), b[1].mid());
+            if (centre.allFinite())
+            {
+                lo = lo.cwiseMin(centre);
+                hi = hi.cwiseMax(centre);
+            }
+        }
+        const Eigen::Vector2d pad = 0.05 * (hi - lo).cwiseMax(Eigen::Vector2d(1e-3, 1e-3));
+        lo -= pad;
+        hi += pad;
+        const Plane plane{lo[0], hi[0], lo[1], hi[1]};
+
+        std::ostringstream svg;
+        svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"820\" height=\"820\" viewBox=\"0 0 820 820\">\n"
+            << "<rect width=\"820\" height=\"820\" fill=\"white\"/>\n"
+            << "<rect x=\"60\" y=\"60\" width=\"700\" height=\"700\" fill=\"none\" stroke=\"black\"/>\n";
+        svg << "<text x=\"410\" y=\"800\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\">"
+            << f.coordinates()[plot[0]].name << " [" << lo[0] << ", " << hi[0] << "]</text>\n"
+            << "<text x=\"20\" y=\"410\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\" "
+               "transform=\"rotate(-90 20 410)\">"
+            << f.coordinates()[plot[1]].name << " [" << lo[1] << ", " << hi[1] << "]</text>\n"
+            << "<text x=\"60\" y=\"40\" font-family=\"sans-serif\" font-size=\"16\">" << problem.file.name << ": "
+            << report.planner << ", " << report.status << ", " << report.charts << " charts</text>\n";
+
+        // The watched singularity locus: sign changes of det on a grid of the plot plane, each cell
+        // solved by Newton from a solved neighbour (flood fill from the start), so it stays on the
+        // start's branch (e.g. its working mode).
+        if (!singularityBoxes.empty())
+        {
+            svg << "<g fill=\"#d62728\">\n";
+            for (const ProjectedBox &b : singularityBoxes)
+            {
+                if (b[0].hi < lo[0] || b[0].lo > hi[0] || b[1].hi < lo[1] || b[1].lo > hi[1])
+                    continue;
+                // At least 1.5 px a side, so that boxes thin in one direction stay visible.
+                double x0 = plane.px(std::max(b[0].lo, lo[0])), x1 = plane.px(std::min(b[0].hi, hi[0]));
+                double y0 = plane.py(std::min(b[1].hi, hi[1])), y1 = plane.py(std::max(b[1].lo, lo[1]));
+                const double grow[2] = {std::max(0.0, 1.5 - (x1 - x0)) / 2, std::max(0.0, 1.5 - (y1 - y0)) / 2};
+                x0 -= grow[0];
+                x1 += grow[0];
+                y0 -= grow[1];
+                y1 += grow[1];
+                svg << "<rect x=\"" << x0 << "\" y=\"" << y0 << "\" width=\"" << x1 - x0 << "\" height=\"" << y1 - y0
+                    << "\"/>\n";
+            }
+            svg << "</g>\n";
+        }
+        const PlotInverse inverse(problem, plot);
+        if (singularityBoxes.empty() && inverse.usable())
+        {
+            constexpr int N = 72;
+            std::vector<double> det(N * N, std::nan(""));
+            std::vector<bool> seen(N * N, false);
+            std::vector<Eigen::VectorXd> solved(N * N);
+            auto cell = [&](double value, double a, double b) {
+                return std::clamp(static_cast<int>((value - a) / (b - a) * N), 0, N - 1);
+            };
+            std::queue<std::pair<int, Eigen::VectorXd>> open;
+            const int first = cell(start[1], lo[1], hi[1]) * N + cell(start[0], lo[0], hi[0]);
+            open.emplace(first, problem.startConfiguration);
+            seen[first] = true;
+            while (!open.empty())
+            {
+                auto [k, q] = open.front();
+                open.pop();
+                const int i = k % N, j = k / N;
+                if (!inverse.solve(lo[0] + (i + 0.5) * (hi[0] - lo[0]) / N, lo[1] + (j + 0.5) * (hi[1] - lo[1]) / N, q))
+                    continue;
+                det[k] = inverse.determinant(q);
+                solved[k] = q;
+                for (const auto &[di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}})
+                {
+                    const int ni = i + di, nj = j + dj;
+                    if (ni < 0 || nj < 0 || ni >= N || nj >= N || seen[nj * N + ni])
+                        continue;
+                    seen[nj * N + ni] = true;
+                    open.emplace(nj * N + ni, q);
+                }
+            }
+            // A sign change between neighbours on one branch. The flood fill may have crossed a
+            // fold of the plot projection (e.g. a leg changing working mode), where neighbouring
+            // cells hold distant configurations: skip pairs 5 times farther apart than usual.
+            std::vector<double> steps;
+            for (int k = 0; k + 1 < N * N; ++k)
+                if (!std::isnan(det[k]) && !std::isnan(det[k + 1]) && (k + 1) % N != 0)
+                    steps.push_back((solved[k] - solved[k + 1]).norm());
+            std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+            const double jump = steps.empty() ? 0.0 : 5.0 * steps[steps.size() / 2];
+            svg << "<g fill=\"#d62728\">\n";
+            for (int j = 0; j < N; ++j)
+                for (int i = 0; i < N; ++i)
+                    for (const auto &[di, dj] : {std::pair{1, 0}, std::pair{0, 1}})
+                    {
+                        if (i + di >= N || j + dj >= N)
+                            continue;
+                        const int ka = j * N + i, kb = (j + dj) * N + i + di;
+                        if (det[ka] * det[kb] < 0.0 && (solved[ka] - solved[kb]).norm() < jump)
+                            svg << "<circle cx=\"" << plane.px(lo[0] + (i + 0.5 + 0.5 * di) * (hi[0] - lo[0]) / N)
+                                << "\" cy=\"" << plane.py(lo[1] + (j + 0.5 + 0.5 * dj) * (hi[1] - lo[1]) / N)
+                                << "\" r=\"2\"/>\n";
+                    }
+            svg << "</g>\n";
+        }
+
+        svg << "<g fill=\"#c6dbef\" fill-opacity=\"0.5\" stroke=\"#6baed6\" stroke-width=\"0.5\">\n";
+        for (const auto &polygon : polygons)
+        {
+            svg << "<polygon points=\"";
+            for (const auto &p : polygon)
+                svg << plane.px(p[0]) << "," << plane.py(p[1]) << " ";
+            svg << "\"/>\n";
+        }
+        svg << "</g>\n<g fill=\"#08519c\">\n";
+        for (const auto &c : centres)
+            svg << "<circle cx=\"" << plane.px(c[0]) << "\" cy=\"" << plane.py(c[1]) << "\" r=\"1.5\"/>\n";
+        svg << "</g>\n";
+        if (!path.empty())
+        {
+            svg << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"2.5\" points=\"";
+            for (const auto &p : path)
+                svg << plane.px(p[0]) << "," << plane.py(p[1]) << " ";
+            svg << "\"/>\n";
+        }
+        svg << "<circle cx=\"" << plane.px(start[0]) << "\" cy=\"" << plane.py(start[1])
+            << "\" r=\"6\" fill=\"#2ca02c\"/>\n"
+            << "<circle cx=\"" << plane.px(goal[0]) << "\" cy=\"" << plane.py(goal[1]) << "\" r=\"6\" fill=\"#ff7f0e\"/>\n"
+            << "</svg>\n";
+        return svg.str();
+    }
+
+    const planners::Atlas *PlanRun::atlas() const
+    {
+        const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(planner.get());
+        return atlasPlanner ? atlasPlanner->atlas() : nullptr;
+    }
+
+    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit)
+    {
+        const std::string registered = plannerName.rfind("ompl:", 0) == 0 ? plannerName.substr(5) : plannerName;
+        const plugins::PluginRegistry registry = plugins::builtinPlugins();
+        if (!registry.planners().has(registered))
+        {
+            std::string known;
+            for (const auto &n : registry.planners().names())
+                known += (known.empty() ? "" : ", ") + (n.rfind("atlas_", 0) == 0 ? n : "ompl:" + n);
+            throw UsageError{"unknown planner '" + plannerName + "' (known: " + known + ")"};
+        }
+        const bool ours = registered.rfind("atlas_", 0) == 0;
+
+        PlanRun run;
+        run.context = planners::makePlanningContext(
+            problem, ours ? planners::ConstrainedSpaceType::Projected : planners::parseSpaceType(problem.space));
+        const planners::PlanningContext &context = run.context;
+        run.planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
+        planners::configurePlanner(*run.planner, problem, context);
+        auto *atlasPlanner = dynamic_cast<planners::AtlasPlanner *>(run.planner.get());
+        if (atlasPlanner)
+            atlasPlanner->setProgressCallback([](std::size_t charts, double seconds) {
+                std::cerr << "plan: " << charts << " charts, " << seconds << " s\n";
+            });
+        context.setup->setPlanner(run.planner);
+        context.setup->setup();
+        std::cerr << "plan: " << problem.file.name << " with " << plannerName << " (manifold dimension "
+                  << context.constraint->getManifoldDimension() << " in R^" << context.constraint->getAmbientDimension()
+                  << "), time limit " << timeLimit << " s\n";
+
+        const ompl::base::PlannerStatus status = context.setup->solve(timeLimit);
+        PlanReport &report = run.report;
+        report.planner = plannerName;
+        report.seconds = context.setup->getLastPlanComputationTime();
+        if (atlasPlanner && atlasPlanner->atlas())
+            report.charts = atlasPlanner->atlas()->chartCount();
+        else if (const auto *space = dynamic_cast<const ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get()))
+            report.charts = space->getChartCount();
+        if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+        {
+            report.status = "solved";
+            ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
+            if (!ours)
+                path.interpolate();  // OMPL: the dense geodesic, states about delta apart
+            for (const ompl::base::State *s : path.getStates())
+                report.states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+        }
+        else
+            report.status = atlasPlanner && atlasPlanner->noPathProved() ? "no_path" : "timeout";
+        return run;
+    }
+
+    int planCommand(const std::vector<std::string> &args)
+    {
+        const char *usage = "usage: singularis plan PROBLEM.yaml [--planner atlas_astar|atlas_gbf|ompl:NAME] "
+                            "[--time-limit T] [--seed S] --out path.json [--svg FILE]";
+        po::options_description options("singularis plan");
+        options.add_options()("file", po::value<std::string>()->required(), "problem file")(
+            "planner", po::value<std::string>(), "planner (default: the file's, else atlas_astar)")(
+            "time-limit", po::value<double>(), "seconds (default: the file's, else 10)")(
+            "seed", po::value<unsigned>()->default_value(1), "seed of OMPL's random numbers")(
+            "out", po::value<std::string>()->required(), "path.json")("svg", po::value<std::string>(), "plot");
+        po::positional_options_description positional;
+        positional.add("file", 1);
+        po::variables_map vm;
+        try
+        {
+            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError{std::string(e.what()) + "\n" + usage};
+        }
+        if (vm.count("time-limit") && !(vm["time-limit"].as<double>() > 0.0))
+            throw UsageError{std::string("--time-limit must be positive\n") + usage};
+
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::RNG::setSeed(vm["seed"].as<unsigned>());  // before any planner draws a number
+        const planners::PlanningProblem problem = planners::loadPlanningProblem(vm["file"].as<std::string>());
+        const std::string plannerName = vm.count("planner") ? vm["planner"].as<std::string>() : problem.planner;
+        const double timeLimit = vm.count("time-limit") ? vm["time-limit"].as<double>() : problem.timeLimit;
+        PlanRun run;
+        try
+        {
+            run = runPlanner(problem, plannerName, timeLimit);
+        }
+        catch (const UsageError &e)
+        {
+            throw UsageError{e.message + "\n" + usage};
+        }
+        const PlanReport &report = run.report;
+        const planners::PlanningContext &context = run.context;
+
+        const nlohmann::json json = planJson(problem, context, report);
+        writeAtomically(vm["out"].as<std::string>(), json.dump(2) + "\n");
+        if (vm.count("svg"))
+            writeAtomically(vm["svg"].as<std::string>(),
+                            planSvg(problem, context, report, run.atlas()));
+        std::cerr << "plan: " << report.status << " in " << report.seconds << " s, " << report.charts << " charts";
+        if (!report.states.empty())
+            std::cerr << ", " << report.states.size() << " states, length " << json["length"].get<double>();
+        std::cerr << "\n";
+        return report.status == "timeout" ? 1 : 0;
+    }
+}

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+#include <ompl/base/Planner.h>
+
+#include "Portrait.h"
+#include "singularis/planners/Atlas.h"
+#include "singularis/planners/PlanningContext.h"
+#include "singularis/planners/PlanningProblem.h"
+
+namespace singularis::apps
+{
+    /** What `singularis plan` found. */
+    struct PlanReport
+    {
+        std::string status;                  ///< solved, no_path or timeout
+        std::string planner;
+        std::vector<Eigen::VectorXd> states; ///< dense path in the ambient space (empty unless solved)
+        std::size_t charts = 0;
+        double seconds = 0.0;
+    };
+
+    /** A finished planner run: its OMPL objects (the atlas planners keep their atlas) and report. */
+    struct PlanRun
+    {
+        planners::PlanningContext context;
+        ompl::base::PlannerPtr planner;
+        PlanReport report;
+
+        /** The atlas of an atlas planner, else nullptr. */
+        const planners::Atlas *atlas() const;
+    };
+
+    /** Runs `plannerName` (`atlas_astar`, `atlas_gbf` or `ompl:NAME`, from the plugin registry) on
+        the problem for at most `timeLimit` seconds, with progress on stderr. Throws UsageError
+        for an unknown planner. */
+    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit);
+
+    /** path.json: status, states as named coordinates (and b), det_Ly (det_Lz), residual_max,
+        length, charts, time_s. */
+    nlohmann::json planJson(const planners::PlanningProblem &problem, const planners::PlanningContext &context,
+                            const PlanReport &report);
+
+    /** The explored charts (centres; their polygons when the manifold is 2-D), the path, start and
+        goal and, when two plotted coordinates and `fixed` determine the configuration, the watched
+        singularity locus, all on the two plotted coordinates. The locus is drawn from
+        `singularityBoxes` (boxes of a computed singularity set projected on the plotted
+        coordinates) when given, else sampled on a grid. */
+    std::string planSvg(const planners::PlanningProblem &problem, const planners::PlanningContext &context,
+                        const PlanReport &report, const planners::Atlas *atlas,
+                        const std::vector<ProjectedBox> &singularityBoxes = {});
+}

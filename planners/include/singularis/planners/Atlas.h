@@ -1,0 +1,145 @@
+#pragma once
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <ompl/base/Constraint.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
+
+#include "singularis/planners/Chart.h"
+
+namespace singularis::planners
+{
+    /** Parameters of Henderson's continuation (Sect. 5.3). */
+    struct AtlasParameters
+    {
+        double radius = 0.25;        ///< r: radius of the balls B_i, first step of an expansion (5.9)
+        double epsilon = 0.25;       ///< ε of (5.10): largest distance from T_{x_i}M to a new centre
+        double alpha = M_PI / 8.0;   ///< largest angle between neighbouring tangent spaces (5.11)
+        unsigned maxCharts = 1000000;
+        int maxHalvings = 10;        ///< α ← α/2 at most this often before a vertex is blocked
+        unsigned newtonIterations = 30;
+    };
+
+    /** Henderson's multiple-hypersphere atlas of M = {x : F(x) = 0} (Sect. 5.3).
+
+        Charts (Chart) are created at points of M, each with its tangent basis from a QR
+        decomposition of F_xᵀ; a new chart is coordinated with every chart whose centre is within
+        2r (a k-d tree over the centres), both domains being cut by the hyperplane through the
+        intersection of the two balls, s·c = ‖c‖²/2. Expansion (5.9) steps from a vertex of P_i
+        outside B_i, projects by Newton (5.7)–(5.8) and accepts the new centre by (5.10)–(5.11),
+        halving the step otherwise. Charts whose centre is outside the domain D are closed.
+        Two charts are neighbours (an edge of the chart graph that the planners search) when the
+        cut removed part of either domain; centres close in R^m but farther than 4ε from each
+        other's tangent space lie on different sheets of M and are not coordinated.
+
+        The constraint's function and Jacobian are the only access to F; the Atlas keeps scratch
+        memory for Newton, so it is not thread-safe. */
+    class Atlas
+    {
+    public:
+        Atlas(ompl::base::ConstraintPtr constraint, ompl::base::RealVectorBounds domain,
+              AtlasParameters parameters = {});
+        ~Atlas();
+        Atlas(const Atlas &) = delete;
+        Atlas &operator=(const Atlas &) = delete;
+
+        const AtlasParameters &parameters() const
+        {
+            return parameters_;
+        }
+        const ompl::base::Constraint &constraint() const
+        {
+            return *constraint_;
+        }
+        std::size_t chartCount() const
+        {
+            return charts_.size();
+        }
+        const Chart &chart(int i) const
+        {
+            return charts_[i];
+        }
+
+        /** A chart centred at x, which must lie on M, coordinated with its neighbours; -1 when
+            F_x(x) is rank deficient there (no tangent space). */
+        int addChart(const Eigen::Ref<const Eigen::VectorXd> &x);
+
+        /** Expands chart i until it is closed (5.9)–(5.11). Returns false when stopped by `ptc` or
+            by the chart limit before that. */
+        bool expand(int i, const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** Expands every open chart, oldest first, until none is left: a full atlas of the
+            components of M ∩ D holding the charts created so far. False when stopped. */
+        bool expandAll(const ompl::base::PlannerTerminationCondition &ptc);
+
+        /** The chart limit (maxCharts) was reached. */
+        bool full() const
+        {
+            return charts_.size() >= parameters_.maxCharts;
+        }
+
+        /** ψ_i(s) (5.7): the solution of F(x) = 0, Φ_iᵀ(x − x_i − Φ_i s) = 0 from the tangent
+            point, by the chord variant of (5.8) (F_x frozen at x_i, factorised once per chart)
+            and Newton proper once the chord iteration stalls; false if it does not converge to
+            the constraint's tolerance. */
+        bool psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const;
+
+        /** The chart whose domain covers x (5.12): ψ_k⁻¹(x) ∈ P_k, with x close to T_{x_k}M;
+            -1 if none does. */
+        int owningChart(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+
+        /** x ∈ D. */
+        bool inDomain(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+
+        /** Points of M along the segment from `from` to `to` (both on M): the ambient segment is
+            mapped to chart `owner`'s parameters and through ψ, and bisected until consecutive
+            points are at most `delta` apart. Appends the points after `from`, ending with the
+            projection of `to`; false if a projection fails. */
+        bool refineSegment(int owner, const Eigen::Ref<const Eigen::VectorXd> &from,
+                           const Eigen::Ref<const Eigen::VectorXd> &to, double delta,
+                           std::vector<Eigen::VectorXd> &points) const;
+
+        /** Number of charts with a blocked vertex (expansion failed there). */
+        std::size_t frontierCount() const;
+
+    private:
+        class CentreIndex;
+
+        bool tangentBasis(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::MatrixXd &basis) const;
+        int insertChart(const Eigen::VectorXd &x, Eigen::MatrixXd basis);
+        void coordinate(int i, int j);
+        std::vector<int> nearCharts(const Eigen::Ref<const Eigen::VectorXd> &x, double radius) const;
+        bool refineInterval(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &direction,
+                            double t0, const Eigen::VectorXd &x0, double t1, double delta, int depth,
+                            std::vector<Eigen::VectorXd> &points) const;
+
+        ompl::base::ConstraintPtr constraint_;
+        ompl::base::RealVectorBounds domain_;
+        AtlasParameters parameters_;
+        int ambient_;
+        int manifold_;
+        std::vector<Chart> charts_;
+        std::unique_ptr<CentreIndex> index_;
+        std::size_t nextOpen_ = 0;  ///< expandAll(): charts before it are closed
+
+        // Newton scratch (5.8).
+        mutable Eigen::MatrixXd newtonMatrix_;
+        mutable Eigen::VectorXd newtonRhs_;
+        mutable Eigen::VectorXd newtonStep_;
+        mutable Eigen::VectorXd tangentPoint_;
+        mutable Eigen::MatrixXd jacobian_;
+        mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+        mutable Eigen::PartialPivLU<Eigen::MatrixXd> chordLu_;  ///< [F_x(x_i); Φ_iᵀ] of chordChart_
+        mutable int chordChart_ = -1;
+        mutable Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
+        Eigen::VectorXd parametersA_, parametersB_;  ///< coordinate() scratch
+        Polytope::Workspace cutWorkspace_;
+        std::vector<int> near_;
+    };
+}

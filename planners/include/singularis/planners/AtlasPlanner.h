@@ -1,0 +1,172 @@
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+#include <ompl/base/SolutionNonExistenceProof.h>
+
+#include "singularis/planners/Atlas.h"
+
+namespace singularis::planners
+{
+    /** Transition cost C_ST(x_j, x_k) between adjacent chart centres (5.14); the default is the
+        Euclidean distance in the ambient space (5.15). */
+    using TransitionCost = std::function<double(const Eigen::VectorXd &, const Eigen::VectorXd &)>;
+    /** Optimistic cost H_ST(x, x_g) from x to the goal (5.16); the default is C_ST(x, x_g). */
+    using Heuristic = std::function<double(const Eigen::VectorXd &, const Eigen::VectorXd &)>;
+
+    /** Proof attached to the problem definition when the atlas closed without reaching the goal:
+        there is no path at this resolution (Algorithm 5.1, line 35). */
+    class AtlasClosedProof final : public ompl::base::SolutionNonExistenceProof
+    {
+    public:
+        AtlasClosedProof(const ompl::base::SpaceInformationPtr &si, std::size_t charts)
+          : SolutionNonExistenceProof(si), charts_(charts)
+        {
+        }
+        std::size_t charts() const
+        {
+            return charts_;
+        }
+
+    private:
+        std::size_t charts_;
+    };
+
+    /** Algorithm 5.1: a best-first search on Henderson's atlas (Sect. 5.3.3), the common part of
+        AtlasAStar and AtlasGBF.
+
+        The space information must use an OMPL ConstrainedStateSpace (ProjectedStateSpace is the
+        lightest; the atlas is this planner's own); D is its ambient bounds, with |b| ≤ b_max
+        when b_max is set and the constraint is a SingularityFreeConstraint. Charts are created at
+        the start and the goal; a chart popped from the open heap is expanded until closed, and
+        its neighbours are relaxed with f = G + H_ST (A*) or f = H_ST (greedy). The chart path is
+        refined: densified so that consecutive states are at most δ apart, each projected onto M
+        by the ψ of the chart that owns the segment, and checked (constraint satisfied, in D,
+        valid). A transition whose refinement fails is discarded and the search repeated. If no
+        open chart is left the status is ABORT with noPathProved() true and an AtlasClosedProof on
+        the problem definition — "no path at this resolution", not a timeout; the time limit and
+        max_charts give TIMEOUT.
+
+        With full_atlas, the first solve() covers the whole component of M ∩ D that holds the
+        start, and every later query whose start lies in it is a graph search on the chart graph
+        (milliseconds). */
+    class AtlasPlanner : public ompl::base::Planner
+    {
+    public:
+        ~AtlasPlanner() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        void setRadius(double r);
+        double getRadius() const
+        {
+            return parameters_.radius;
+        }
+        void setEpsilon(double epsilon);
+        double getEpsilon() const
+        {
+            return parameters_.epsilon;
+        }
+        /** Largest angle between neighbouring tangent spaces, radians (5.11). */
+        void setAlpha(double alpha);
+        double getAlpha() const
+        {
+            return parameters_.alpha;
+        }
+        /** Bound on |b| of a SingularityFreeConstraint; 0: the ambient bounds. */
+        void setBMax(double bMax);
+        double getBMax() const
+        {
+            return bMax_;
+        }
+        void setMaxCharts(unsigned maxCharts);
+        unsigned getMaxCharts() const
+        {
+            return parameters_.maxCharts;
+        }
+        /** Largest distance between consecutive states of the refined path. */
+        void setDelta(double delta);
+        double getDelta() const
+        {
+            return delta_;
+        }
+        void setFullAtlas(bool full);
+        bool getFullAtlas() const
+        {
+            return fullAtlas_;
+        }
+
+        void setTransitionCost(TransitionCost cost);
+        /** An empty heuristic means C_ST(x, x_g). */
+        void setHeuristic(Heuristic heuristic);
+
+        /** The last solve() closed the atlas without reaching the goal. */
+        bool noPathProved() const
+        {
+            return noPathProved_;
+        }
+        /** The atlas of the last solve() (null before). */
+        const Atlas *atlas() const
+        {
+            return atlas_.get();
+        }
+        /** Charts of the last solution, start to goal. */
+        const std::vector<int> &chartPath() const
+        {
+            return chartPath_;
+        }
+
+        /** Called about every 1000 new charts with the chart count and the elapsed seconds. */
+        void setProgressCallback(std::function<void(std::size_t, double)> callback)
+        {
+            progress_ = std::move(callback);
+        }
+
+    protected:
+        /** greedy: f = H_ST (Greedy Best-First, C_ST ≡ 0); otherwise f = G + H_ST (A*). */
+        AtlasPlanner(const ompl::base::SpaceInformationPtr &si, const std::string &name, bool greedy);
+
+    private:
+        std::unique_ptr<Atlas> makeAtlas() const;
+        /** Best-first search from chart `start` to chart `goal` (Algorithm 5.1, lines 4–31); expands
+            popped charts when `expand`. Returns the chart path, empty when the open set ran out;
+            sets `stopped` when ptc or max_charts interrupted it. */
+        std::vector<int> search(int start, int goal, const Eigen::VectorXd &xGoal, bool expand,
+                                const ompl::base::PlannerTerminationCondition &ptc, bool &stopped);
+        /** Appends the refined, checked states of the segment to `states`; false if one fails. */
+        bool refine(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &to,
+                    std::vector<Eigen::VectorXd> &states) const;
+        /** x satisfies the constraint, lies in D and is valid (`scratch` holds it as a state). */
+        bool acceptable(const Eigen::VectorXd &x, ompl::base::State *scratch) const;
+        void freeDataStates() const;
+        double heuristic(const Eigen::VectorXd &x, const Eigen::VectorXd &goal) const;
+
+        bool greedy_;
+        AtlasParameters parameters_;
+        double bMax_ = 0.0;
+        double delta_ = 0.05;
+        bool fullAtlas_ = false;
+        TransitionCost cost_;
+        Heuristic heuristic_;
+        std::function<void(std::size_t, double)> progress_;
+
+        ompl::base::ConstraintPtr constraint_;
+        ompl::base::RealVectorBounds domain_{0};
+        std::unique_ptr<Atlas> atlas_;
+        std::set<std::pair<int, int>> invalidTransitions_;
+        std::vector<int> chartPath_;
+        bool noPathProved_ = false;
+        std::atomic<std::size_t> progressCharts_{0};  ///< read by OMPL's progress thread
+        mutable std::vector<ompl::base::State *> dataStates_;  ///< chart centres lent to PlannerData
+    };
+}

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "singularis/planners/PlanningProblem.h"
+#include "singularis/state_spaces/MechanismConstraint.h"
+
+namespace singularis::planners
+{
+    /** OMPL's constrained state spaces (platform notes §2). */
+    enum class ConstrainedSpaceType
+    {
+        Projected,
+        Atlas,
+        TangentBundle
+    };
+
+    /** "projected", "atlas", "tangent_bundle"; throws std::invalid_argument otherwise. */
+    ConstrainedSpaceType parseSpaceType(const std::string &text);
+
+    /** The OMPL objects of a planning problem. */
+    struct PlanningContext
+    {
+        /** SingularityFreeConstraint (avoidance) or CSpaceConstraint (`avoid: none`). */
+        std::shared_ptr<state_spaces::MechanismConstraint> constraint;
+        std::shared_ptr<ompl::geometric::SimpleSetup> setup;
+        Eigen::VectorXd start;  ///< x_s in the ambient space
+        Eigen::VectorXd goal;
+        int branch = 0;         ///< sign of the watched determinant at the start (0 without avoidance)
+    };
+
+    /** Builds the constraint with the problem's `fixed` equations, the ambient space over D, the
+        constrained space of `type` (r, epsilon, alpha, delta become OMPL's rho, epsilon, alpha,
+        delta on the atlas spaces), its space information, the DomainValidityChecker on the start's
+        branch, and the start and goal (projected onto M; anchored on atlas spaces). */
+    PlanningContext makePlanningContext(const PlanningProblem &problem, ConstrainedSpaceType type);
+
+    /** Sets the problem's parameters on a planner: r, epsilon, alpha, delta, max_charts and
+        full_atlas on the atlas planners, `range` = rho_s on OMPL planners over an atlas space
+        (as OMPL's demos do), then every `parameters:` entry by name. Throws
+        mechanisms::InputError at the entry when the planner has no such parameter or rejects
+        its value. */
+    void configurePlanner(ompl::base::Planner &planner, const PlanningProblem &problem, const PlanningContext &context);
+}

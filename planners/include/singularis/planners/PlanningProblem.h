@@ -1,0 +1,58 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "singularis/mechanisms/MechanismFile.h"
+#include "singularis/state_spaces/MechanismConstraint.h"
+
+namespace singularis::planners
+{
+    /** A planner parameter given by name in `planning: parameters:`, with where it was written. */
+    struct PlannerParameter
+    {
+        std::string name;
+        std::string value;
+        int line = 0;
+        int column = 0;
+    };
+
+    /** A path-planning query on a mechanism: the `planning:` section of a mechanism file
+        (docs/planning.md), with the start and goal configurations completed by Newton. */
+    struct PlanningProblem
+    {
+        mechanisms::MechanismFile file;
+        std::map<std::string, double> start;      ///< named coordinates fixed at the start
+        std::map<std::string, double> goal;
+        std::map<std::string, double> fixed;      ///< named coordinates held along the path
+        std::optional<state_spaces::Avoid> avoid; ///< none: plan on C (no avoidance)
+        double bMax = 0.0;                        ///< |b| ≤ b_max (Sect. 5.2)
+        std::string planner = "atlas_astar";
+        double timeLimit = 10.0;                  ///< seconds
+        double radius = 0.25;                     ///< r
+        double epsilon = 0.25;                    ///< ε (5.10)
+        double alpha = 0.39269908169872414;       ///< π/8, tangent angle threshold (5.11)
+        double delta = 0.05;                      ///< path resolution
+        unsigned maxCharts = 1000000;
+        bool fullAtlas = false;
+        std::string space = "projected";          ///< OMPL planners: atlas | projected | tangent_bundle
+        std::vector<PlannerParameter> parameters; ///< further planner parameters, by name
+        std::vector<std::string> plot;            ///< two named coordinates for the SVG
+        Eigen::VectorXd startConfiguration;       ///< q_s on C, satisfying `fixed`
+        Eigen::VectorXd goalConfiguration;
+    };
+
+    /** Reads a mechanism file with a `planning:` section, checks its mobility and completes the
+        start and goal: the given coordinates and `fixed` are held, the rest found by Newton
+        (mechanisms::solveConfiguration) from `start_seed` / `goal_seed` or the file's seed.
+        Throws mechanisms::InputError (file:line:column) for every bad value, unknown keys, a
+        start or goal that does not converge, or a start outside |b| ≤ b_max. */
+    PlanningProblem loadPlanningProblem(const std::string &path);
+
+    /** The extra equations of `fixed` (Formulation::fixingEquations). */
+    std::vector<solver::Expression> fixedEquations(const PlanningProblem &problem);
+}

@@ -1,0 +1,336 @@
+#include "singularis/planners/Atlas.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include <Eigen/QR>
+#include <nanoflann.hpp>
+
+namespace singularis::planners
+{
+    /** The k-d tree over chart centres (nanoflann, dynamic: centres are added one at a time). */
+    class Atlas::CentreIndex
+    {
+    public:
+        CentreIndex(const std::vector<Chart> &charts, int dimension)
+          : dataset_{charts}, tree_(dimension, dataset_, nanoflann::KDTreeSingleIndexAdaptorParams(16))
+        {
+        }
+
+        void add(std::size_t i)
+        {
+            tree_.addPoints(static_cast<uint32_t>(i), static_cast<uint32_t>(i));
+        }
+
+        /** Charts with a centre within `radius` of x, nearest first when `sorted`. */
+        void search(const double *x, double radius, std::vector<int> &out, bool sorted) const
+        {
+            nanoflann::RadiusResultSet<double, uint32_t> result(radius * radius, found_);
+            tree_.findNeighbors(result, x, nanoflann::SearchParams(32, 0.0f, false));
+            if (sorted)
+                std::sort(found_.begin(), found_.end(), [](const auto &a, const auto &b) { return a.second < b.second; });
+            out.clear();
+            for (const auto &f : found_)
+                out.push_back(static_cast<int>(f.first));
+        }
+
+    private:
+        struct Dataset
+        {
+            const std::vector<Chart> &charts;
+            std::size_t kdtree_get_point_count() const
+            {
+                return charts.size();
+            }
+            double kdtree_get_pt(std::size_t i, std::size_t d) const
+            {
+                return charts[i].centre()[static_cast<Eigen::Index>(d)];
+            }
+            template <class Box>
+            bool kdtree_get_bbox(Box &) const
+            {
+                return false;
+            }
+        };
+        using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, Dataset>, Dataset,
+                                                                 -1, uint32_t>;
+        Dataset dataset_;
+        Tree tree_;
+        mutable std::vector<std::pair<uint32_t, double>> found_;
+    };
+
+    Atlas::Atlas(ompl::base::ConstraintPtr constraint, ompl::base::RealVectorBounds domain, AtlasParameters parameters)
+      : constraint_(std::move(constraint))
+      , domain_(std::move(domain))
+      , parameters_(parameters)
+      , ambient_(static_cast<int>(constraint_->getAmbientDimension()))
+      , manifold_(static_cast<int>(constraint_->getManifoldDimension()))
+    {
+        if (static_cast<int>(domain_.low.size()) != ambient_)
+            throw std::invalid_argument("the atlas domain must have one range per ambient coordinate");
+        if (!(parameters_.radius > 0.0) || !(parameters_.epsilon > 0.0) || !(parameters_.alpha > 0.0) ||
+            !(parameters_.alpha < M_PI / 2.0))
+            throw std::invalid_argument("the atlas needs r > 0, epsilon > 0 and 0 < alpha < pi/2");
+        index_ = std::make_unique<CentreIndex>(charts_, ambient_);
+        newtonMatrix_.resize(ambient_, ambient_);
+        newtonRhs_.resize(ambient_);
+        newtonStep_.resize(ambient_);
+        tangentPoint_.resize(ambient_);
+        jacobian_.resize(ambient_ - manifold_, ambient_);
+    }
+
+    Atlas::~Atlas() = default;
+
+    bool Atlas::inDomain(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    {
+        for (int i = 0; i < ambient_; ++i)
+            if (!(x[i] >= domain_.low[i] && x[i] <= domain_.high[i]))
+                return false;
+        return true;
+    }
+
+    bool Atlas::tangentBasis(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::MatrixXd &basis) const
+    {
+        // The last n columns of Q in F_xᵀ = QR span the null space of F_x: T_xM.
+        constraint_->jacobian(x, jacobian_);
+        if (!jacobian_.allFinite())
+            return false;
+        qr_.compute(jacobian_.transpose());
+        const auto diagonal = qr_.matrixQR().diagonal().cwiseAbs();
+        if (diagonal.minCoeff() <= 1e-12 * std::max(1.0, diagonal.maxCoeff()))
+            return false;
+        basis.setZero(ambient_, manifold_);
+        basis.bottomRows(manifold_).setIdentity();
+        basis.applyOnTheLeft(qr_.householderQ());
+        return true;
+    }
+
+    int Atlas::addChart(const Eigen::Ref<const Eigen::VectorXd> &x)
+    {
+        Eigen::MatrixXd basis;
+        if (!tangentBasis(x, basis))
+            return -1;
+        return insertChart(x, std::move(basis));
+    }
+
+    int Atlas::insertChart(const Eigen::VectorXd &x, Eigen::MatrixXd basis)
+    {
+        const int j = static_cast<int>(charts_.size());
+        charts_.emplace_back(x, std::move(basis), parameters_.radius, inDomain(x));
+        index_->add(static_cast<std::size_t>(j));
+        // Candidate neighbours: centres within 2r, the balls of both charts may intersect.
+        index_->search(charts_.back().centre().data(), 2.0 * parameters_.radius, near_, false);
+        for (int i : near_)
+            if (i != j)
+                coordinate(i, j);
+        return j;
+    }
+
+    std::vector<int> Atlas::nearCharts(const Eigen::Ref<const Eigen::VectorXd> &x, double radius) const
+    {
+        std::vector<int> found;
+        index_->search(x.data(), radius, found, true);
+        return found;
+    }
+
+    void Atlas::coordinate(int i, int j)
+    {
+        Chart &a = charts_[i];
+        Chart &b = charts_[j];
+        Eigen::VectorXd &d = newtonStep_;
+        d = b.centre() - a.centre();
+        Eigen::VectorXd &ca = parametersA_, &cb = parametersB_;
+        ca.noalias() = a.basis().transpose() * d;
+        cb.noalias() = -(b.basis().transpose() * d);
+        const double r = parameters_.radius;
+        if (ca.norm() >= 2.0 * r && cb.norm() >= 2.0 * r)
+            return;
+        // Both centres must lie near the other's tangent space: close in R^m but on different
+        // sheets of M (far along M) are not neighbours. 4ε bounds the normal deviation of a
+        // same-sheet neighbour at 2r when a step of r deviates by at most ε (5.10). The normal
+        // part of d has squared length ‖d‖² − ‖c‖².
+        const double sheet = 4.0 * parameters_.epsilon, d2 = d.squaredNorm();
+        if (d2 - ca.squaredNorm() > sheet * sheet || d2 - cb.squaredNorm() > sheet * sheet)
+            return;
+        // The hyperplane through ∂B_i ∩ ∂B_j^i: s·c = ‖c‖²/2 (equal radii).
+        const bool cutA = ca.norm() < 2.0 * r && a.domain().cut(ca, 0.5 * ca.squaredNorm(), cutWorkspace_);
+        const bool cutB = cb.norm() < 2.0 * r && b.domain().cut(cb, 0.5 * cb.squaredNorm(), cutWorkspace_);
+        if (cutA || cutB)
+        {
+            a.addNeighbour(j);
+            b.addNeighbour(i);
+        }
+    }
+
+    bool Atlas::psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const
+    {
+        const Chart &c = charts_[chart];
+        const int k = ambient_ - manifold_;
+        tangentPoint_ = c.centre();  // Eq. (5.6): x_j^i = x_i + Φ_i s
+        tangentPoint_.noalias() += c.basis() * s;
+        x = tangentPoint_;
+        if (chordChart_ != chart)
+        {
+            // The chord variant of (5.8): [F_x(x_i); Φ_iᵀ] factorised once per chart.
+            constraint_->jacobian(c.centre(), jacobian_);
+            newtonMatrix_.topRows(k) = jacobian_;
+            newtonMatrix_.bottomRows(manifold_) = c.basis().transpose();
+            chordLu_.compute(newtonMatrix_);
+            chordChart_ = chart;
+        }
+        const double tolerance = constraint_->getTolerance();
+        const double divergence = 4.0 * parameters_.radius + s.norm();
+        bool chord = true;
+        double previous = std::numeric_limits<double>::infinity();
+        for (unsigned iteration = 0; iteration <= parameters_.newtonIterations; ++iteration)
+        {
+            // Eq. (5.7): F(x) = 0 and Φ_iᵀ(x − x_j^i) = 0.
+            constraint_->function(x, newtonRhs_.head(k));
+            newtonStep_ = x - tangentPoint_;
+            newtonRhs_.tail(manifold_).noalias() = c.basis().transpose() * newtonStep_;
+            const double residual = newtonRhs_.norm();
+            if (!std::isfinite(residual))
+                return false;
+            if (residual <= tolerance)
+                return true;
+            if (iteration == parameters_.newtonIterations)
+                break;
+            // The chord iteration contracts linearly; when it stalls, switch to Newton (5.8):
+            // [F_x(x); Φ_iᵀ] Δx = −[F; Φ_iᵀ(x − x_j^i)].
+            chord = chord && residual < 0.25 * previous;
+            previous = residual;
+            if (chord)
+                newtonStep_ = chordLu_.solve(newtonRhs_);
+            else
+            {
+                constraint_->jacobian(x, jacobian_);
+                newtonMatrix_.topRows(k) = jacobian_;
+                newtonMatrix_.bottomRows(manifold_) = c.basis().transpose();
+                lu_.compute(newtonMatrix_);
+                newtonStep_ = lu_.solve(newtonRhs_);
+            }
+            x -= newtonStep_;
+            newtonStep_ = x - tangentPoint_;
+            if (!(newtonStep_.norm() <= divergence))
+                return false;
+        }
+        return false;
+    }
+
+    bool Atlas::expand(int i, const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        const double r = parameters_.radius;
+        const double minCosine = std::cos(parameters_.alpha);
+        Eigen::VectorXd x(ambient_);
+        Eigen::MatrixXd basis;
+        while (true)
+        {
+            if (!charts_[i].inDomain())
+                return true;
+            const int v = charts_[i].domain().exteriorVertex(r);
+            if (v < 0)
+                return true;
+            if (ptc() || full())
+                return false;
+            const Eigen::VectorXd vertex = charts_[i].domain().vertex(static_cast<std::size_t>(v));
+            const Eigen::VectorXd direction = vertex.normalized();
+            bool accepted = false;
+            double step = r;
+            for (int halving = 0; halving <= parameters_.maxHalvings && !accepted; ++halving, step *= 0.5)
+            {
+                // Eq. (5.9): s_j = α s/‖s‖, then (5.6)–(5.8).
+                const Eigen::VectorXd s = step * direction;
+                if (!psi(i, s, x))
+                    continue;
+                // Eq. (5.10): the tangent space stays close to M.
+                if ((x - charts_[i].tangentPoint(s)).norm() > parameters_.epsilon)
+                    continue;
+                // Eq. (5.11): neighbouring tangent spaces are nearly parallel.
+                if (!tangentBasis(x, basis))
+                    continue;
+                accepted = std::abs((charts_[i].basis().transpose() * basis).determinant()) >= minCosine;
+            }
+            if (accepted)
+                insertChart(x, basis);
+            // The new neighbour's hyperplane cuts the vertex off; if it did not (or expansion
+            // failed), block it so that the chart can close.
+            Polytope &domain = charts_[i].domain();
+            for (std::size_t w = 0; w < domain.vertexCount(); ++w)
+                if (domain.vertex(w) == vertex && !domain.blocked(w))
+                    domain.block(w);
+        }
+    }
+
+    bool Atlas::expandAll(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        for (; nextOpen_ < charts_.size(); ++nextOpen_)
+            if (!expand(static_cast<int>(nextOpen_), ptc))
+                return false;
+        return true;
+    }
+
+    int Atlas::owningChart(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    {
+        const double r = parameters_.radius;
+        const std::vector<int> near = nearCharts(x, r * std::sqrt(static_cast<double>(manifold_)) + parameters_.epsilon);
+        int fallback = -1;
+        for (int k : near)
+        {
+            const Chart &c = charts_[k];
+            const Eigen::VectorXd s = c.psiInverse(x);
+            if ((x - c.tangentPoint(s)).norm() > parameters_.epsilon)
+                continue;
+            if (c.domain().contains(s, 1e-9 * r))
+                return k;
+            if (fallback < 0 && s.norm() <= r)
+                fallback = k;
+        }
+        return fallback;
+    }
+
+    bool Atlas::refineSegment(int owner, const Eigen::Ref<const Eigen::VectorXd> &from,
+                              const Eigen::Ref<const Eigen::VectorXd> &to, double delta,
+                              std::vector<Eigen::VectorXd> &points) const
+    {
+        const Eigen::VectorXd start = from;
+        const Eigen::VectorXd direction = to - from;
+        const int pieces = std::max(1, static_cast<int>(std::ceil(direction.norm() / delta)));
+        Eigen::VectorXd previous = start;
+        for (int k = 1; k <= pieces; ++k)
+        {
+            const double t0 = static_cast<double>(k - 1) / pieces, t1 = static_cast<double>(k) / pieces;
+            if (!refineInterval(owner, start, direction, t0, previous, t1, delta, 0, points))
+                return false;
+            previous = points.back();
+        }
+        return true;
+    }
+
+    bool Atlas::refineInterval(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &direction, double t0,
+                               const Eigen::VectorXd &x0, double t1, double delta, int depth,
+                               std::vector<Eigen::VectorXd> &points) const
+    {
+        const Chart &c = charts_[owner];
+        Eigen::VectorXd x1(ambient_);
+        if (!psi(owner, c.psiInverse(from + t1 * direction), x1))
+            return false;
+        if ((x1 - x0).norm() <= delta)
+        {
+            points.push_back(std::move(x1));
+            return true;
+        }
+        if (depth >= 12)
+            return false;
+        const double tm = 0.5 * (t0 + t1);
+        if (!refineInterval(owner, from, direction, t0, x0, tm, delta, depth + 1, points))
+            return false;
+        const Eigen::VectorXd xm = points.back();
+        return refineInterval(owner, from, direction, tm, xm, t1, delta, depth + 1, points);
+    }
+
+    std::size_t Atlas::frontierCount() const
+    {
+        return static_cast<std::size_t>(std::count_if(charts_.begin(), charts_.end(), [](const Chart &c) { return c.frontier(); }));
+    }
+}

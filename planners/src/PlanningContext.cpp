@@ -1,0 +1,123 @@
+#include "singularis/planners/PlanningContext.h"
+
+#include <stdexcept>
+
+#include <ompl/base/ConstrainedSpaceInformation.h>
+#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+#include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
+
+#include "singularis/mechanisms/InputError.h"
+#include "singularis/planners/AtlasPlanner.h"
+#include "singularis/state_spaces/CSpaceConstraint.h"
+#include "singularis/state_spaces/DomainValidityChecker.h"
+#include "singularis/state_spaces/SingularityFreeConstraint.h"
+
+namespace singularis::planners
+{
+    ConstrainedSpaceType parseSpaceType(const std::string &text)
+    {
+        if (text == "projected")
+            return ConstrainedSpaceType::Projected;
+        if (text == "atlas")
+            return ConstrainedSpaceType::Atlas;
+        if (text == "tangent_bundle")
+            return ConstrainedSpaceType::TangentBundle;
+        throw std::invalid_argument("unknown constrained space '" + text + "' (expected projected, atlas or tangent_bundle)");
+    }
+
+    PlanningContext makePlanningContext(const PlanningProblem &problem, ConstrainedSpaceType type)
+    {
+        namespace ob = ompl::base;
+        PlanningContext c;
+        if (problem.avoid)
+            c.constraint = std::make_shared<state_spaces::SingularityFreeConstraint>(problem.file.formulation, problem.bMax,
+                                                                                     *problem.avoid, fixedEquations(problem));
+        else
+            c.constraint = std::make_shared<state_spaces::CSpaceConstraint>(
+                problem.file.formulation, fixedEquations(problem),
+                problem.file.formulation->hasInputs() ? state_spaces::Avoid::Forward : state_spaces::Avoid::Inverse);
+        c.start = c.constraint->lift(problem.startConfiguration);
+        c.goal = c.constraint->lift(problem.goalConfiguration);
+        c.constraint->project(c.start);
+        c.constraint->project(c.goal);
+        if (problem.avoid)
+            c.branch = c.constraint->determinant(c.start.head(c.constraint->configurationDimension())) > 0.0 ? 1 : -1;
+
+        const auto ambient = c.constraint->createAmbientSpace();
+        std::shared_ptr<ob::ConstrainedStateSpace> space;
+        ob::SpaceInformationPtr si;
+        switch (type)
+        {
+            case ConstrainedSpaceType::Projected:
+                space = std::make_shared<ob::ProjectedStateSpace>(ambient, c.constraint);
+                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+                break;
+            case ConstrainedSpaceType::Atlas:
+                space = std::make_shared<ob::AtlasStateSpace>(ambient, c.constraint);
+                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+                break;
+            case ConstrainedSpaceType::TangentBundle:
+                space = std::make_shared<ob::TangentBundleStateSpace>(ambient, c.constraint);
+                si = std::make_shared<ob::TangentBundleSpaceInformation>(space);
+                break;
+        }
+        space->setDelta(problem.delta);
+        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
+        {
+            atlas->setRho(problem.radius);
+            atlas->setEpsilon(problem.epsilon);
+            atlas->setAlpha(problem.alpha);
+        }
+        space->setup();
+        c.setup = std::make_shared<ompl::geometric::SimpleSetup>(si);
+        c.setup->setStateValidityChecker(std::make_shared<state_spaces::DomainValidityChecker>(si, c.constraint, c.branch));
+        ob::ScopedState<> s(space), g(space);
+        s->as<ob::ConstrainedStateSpace::StateType>()->copy(c.start);
+        g->as<ob::ConstrainedStateSpace::StateType>()->copy(c.goal);
+        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
+        {
+            atlas->anchorChart(s.get());
+            atlas->anchorChart(g.get());
+        }
+        c.setup->setStartAndGoalStates(s, g);
+        return c;
+    }
+
+    void configurePlanner(ompl::base::Planner &planner, const PlanningProblem &problem, const PlanningContext &context)
+    {
+        if (auto *atlas = dynamic_cast<AtlasPlanner *>(&planner))
+        {
+            atlas->setRadius(problem.radius);
+            atlas->setEpsilon(problem.epsilon);
+            atlas->setAlpha(problem.alpha);
+            atlas->setDelta(problem.delta);
+            atlas->setMaxCharts(problem.maxCharts);
+            atlas->setFullAtlas(problem.fullAtlas);
+        }
+        else if (const auto *space =
+                     dynamic_cast<const ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get()))
+        {
+            if (planner.params().hasParam("range"))
+                planner.params().setParam("range", std::to_string(space->getRho_s()));
+        }
+        for (const PlannerParameter &p : problem.parameters)
+        {
+            if (!planner.params().hasParam(p.name))
+                throw mechanisms::InputError(problem.file.path, p.line, p.column,
+                                             "planner " + planner.getName() + " has no parameter '" + p.name + "'");
+            bool accepted = false;
+            try
+            {
+                accepted = planner.params().setParam(p.name, p.value);
+            }
+            catch (const std::exception &)
+            {
+                accepted = false;  // a setter that validates its value (e.g. a negative radius)
+            }
+            if (!accepted)
+                throw mechanisms::InputError(problem.file.path, p.line, p.column,
+                                             "planner " + planner.getName() + " rejects '" + p.value + "' for '" + p.name + "'");
+        }
+    }
+}

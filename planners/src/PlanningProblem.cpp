@@ -1,0 +1,196 @@
+#include "singularis/planners/PlanningProblem.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "singularis/mechanisms/InputError.h"
+#include "singularis/mechanisms/Kinematics.h"
+#include "singularis/mechanisms/YamlReader.h"
+#include "singularis/state_spaces/SingularityFreeConstraint.h"
+
+namespace singularis::planners
+{
+    namespace
+    {
+        std::map<std::string, double> coordinates(const mechanisms::YamlReader &in, const YAML::Node &node,
+                                                  const mechanisms::Formulation &f, const std::string &what)
+        {
+            in.map(node, "'" + what + "' (named coordinate: value)");
+            std::map<std::string, double> values;
+            for (const auto &kv : node)
+            {
+                const std::string name = in.string(kv.first, "a coordinate name");
+                if (f.coordinateIndex(name) < 0)
+                    in.fail(kv.first, "'" + what + "' names '" + name + "', which is not a named coordinate of this mechanism");
+                values[name] = in.number(kv.second, "the value of '" + name + "' in '" + what + "'");
+            }
+            return values;
+        }
+
+        double positive(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &what)
+        {
+            const double v = in.number(node, what);
+            if (!(v > 0.0))
+                in.fail(node, "expected " + what + " as a positive number");
+            return v;
+        }
+
+        /** Newton completion of a query configuration; fails at `node` when it does not converge. */
+        Eigen::VectorXd complete(const mechanisms::YamlReader &in, const YAML::Node &node, const PlanningProblem &p,
+                                 const std::map<std::string, double> &given, const std::map<std::string, double> &seed,
+                                 const std::string &what)
+        {
+            std::map<std::string, double> fixed = given;
+            for (const auto &[name, value] : p.fixed)
+            {
+                if (given.count(name))
+                    in.fail(node, "'" + name + "' is both in '" + what + "' and in 'fixed'");
+                fixed[name] = value;
+            }
+            mechanisms::Configuration c;
+            try
+            {
+                c = mechanisms::solveConfiguration(*p.file.formulation, fixed, seed);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                in.fail(node, std::string(e.what()));
+            }
+            if (!c.converged)
+            {
+                std::ostringstream message;
+                message << "the " << what << " configuration could not be completed by Newton (residual " << c.residual
+                        << "): give other coordinates or a '" << what << "_seed' closer to it";
+                in.fail(node, message.str());
+            }
+            return c.q;
+        }
+    }
+
+    std::vector<solver::Expression> fixedEquations(const PlanningProblem &problem)
+    {
+        return problem.file.formulation->fixingEquations(problem.fixed);
+    }
+
+    PlanningProblem loadPlanningProblem(const std::string &path)
+    {
+        PlanningProblem p;
+        p.file = mechanisms::loadMechanismFile(path);
+        mechanisms::checkMobility(p.file);
+        const mechanisms::Formulation &f = *p.file.formulation;
+        mechanisms::YamlReader in(path);
+        in.readConstants(p.file.root["constants"]);
+        const YAML::Node root = p.file.root;
+        const YAML::Node planning = in.require(root, "planning", "a planning problem");
+        in.map(planning, "'planning'");
+        in.checkKeys(planning,
+                     {"start", "goal", "start_seed", "goal_seed", "fixed", "avoid", "b_max", "planner", "time_limit", "r",
+                      "epsilon", "alpha", "delta", "max_charts", "full_atlas", "space", "parameters", "plot"},
+                     "'planning'");
+
+        const YAML::Node startNode = in.require(planning, "start", "'planning'");
+        const YAML::Node goalNode = in.require(planning, "goal", "'planning'");
+        p.start = coordinates(in, startNode, f, "start");
+        p.goal = coordinates(in, goalNode, f, "goal");
+        if (const YAML::Node n = planning["fixed"])
+            p.fixed = coordinates(in, n, f, "fixed");
+        const std::map<std::string, double> startSeed =
+            planning["start_seed"] ? coordinates(in, planning["start_seed"], f, "start_seed") : p.file.seed;
+        const std::map<std::string, double> goalSeed =
+            planning["goal_seed"] ? coordinates(in, planning["goal_seed"], f, "goal_seed") : p.file.seed;
+
+        const YAML::Node avoidNode = planning["avoid"];
+        const std::string avoid = avoidNode ? in.string(avoidNode, "'avoid'") : "forward";
+        if (avoid != "none")
+        {
+            p.avoid = state_spaces::parseAvoid(avoid);
+            if (!p.avoid)
+                in.fail(avoidNode, "unknown value '" + avoid + "' of 'avoid' (expected forward, inverse, both or none)");
+            if ((*p.avoid != state_spaces::Avoid::Inverse && !f.hasInputs()) ||
+                (*p.avoid != state_spaces::Avoid::Forward && !f.hasOutputs()))
+                in.fail(avoidNode ? avoidNode : planning, "avoiding " + avoid + " singularities needs " +
+                                                              (f.hasInputs() ? "outputs" : "inputs") + " in the mechanism");
+            p.bMax = positive(in, in.require(planning, "b_max", "'planning' with avoidance"), "'b_max'");
+        }
+        else if (planning["b_max"])
+            in.fail(planning["b_max"], "'b_max' needs avoidance ('avoid: none' plans on C)");
+
+        if (const YAML::Node n = planning["planner"])
+            p.planner = in.string(n, "'planner'");
+        if (const YAML::Node n = planning["time_limit"])
+            p.timeLimit = positive(in, n, "'time_limit' (seconds)");
+        if (const YAML::Node n = planning["r"])
+            p.radius = positive(in, n, "'r'");
+        if (const YAML::Node n = planning["epsilon"])
+            p.epsilon = positive(in, n, "'epsilon'");
+        if (const YAML::Node n = planning["alpha"])
+        {
+            p.alpha = positive(in, n, "'alpha' (radians)");
+            if (!(p.alpha < M_PI / 2.0))
+                in.fail(n, "expected 'alpha' below pi/2");
+        }
+        if (const YAML::Node n = planning["delta"])
+            p.delta = positive(in, n, "'delta'");
+        if (const YAML::Node n = planning["max_charts"])
+        {
+            const long charts = in.integer(n, "'max_charts'");
+            if (charts < 2 || charts > 100000000)
+                in.fail(n, "expected 'max_charts' between 2 and 100000000");
+            p.maxCharts = static_cast<unsigned>(charts);
+        }
+        if (const YAML::Node n = planning["full_atlas"])
+            p.fullAtlas = in.boolean(n, "'full_atlas'");
+        if (const YAML::Node n = planning["space"])
+        {
+            p.space = in.string(n, "'space'");
+            if (p.space != "atlas" && p.space != "projected" && p.space != "tangent_bundle")
+                in.fail(n, "unknown space '" + p.space + "' (expected atlas, projected or tangent_bundle)");
+        }
+        if (const YAML::Node n = planning["parameters"])
+        {
+            in.map(n, "'parameters' (planner parameter: value)");
+            for (const auto &kv : n)
+            {
+                const std::string name = in.identifier(kv.first, "a planner parameter name");
+                if (!kv.second.IsScalar())
+                    in.fail(kv.second, "expected the value of planner parameter '" + name + "' as a scalar");
+                p.parameters.push_back({name, kv.second.Scalar(), kv.second.Mark().line + 1, kv.second.Mark().column + 1});
+            }
+        }
+        if (const YAML::Node n = planning["plot"])
+        {
+            in.sequence(n, "'plot' (two named coordinates)");
+            if (n.size() != 2)
+                in.fail(n, "expected 'plot' as a list of two named coordinates");
+            for (const auto &item : n)
+            {
+                const std::string name = in.string(item, "a named coordinate");
+                if (f.coordinateIndex(name) < 0)
+                    in.fail(item, "'plot' names '" + name + "', which is not a named coordinate of this mechanism");
+                p.plot.push_back(name);
+            }
+        }
+
+        p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start");
+        p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal");
+        if (p.avoid)
+        {
+            // The query must lie in D: b_max > |b(q_s)|, |b(q_g)| (Sect. 5.2).
+            const state_spaces::SingularityFreeConstraint probe(p.file.formulation, p.bMax, *p.avoid, fixedEquations(p));
+            for (const auto &[node, q, what] : {std::make_tuple(startNode, p.startConfiguration, "start"),
+                                                std::make_tuple(goalNode, p.goalConfiguration, "goal")})
+            {
+                const double b = 1.0 / probe.determinant(q);
+                if (!(std::abs(b) <= p.bMax))
+                {
+                    std::ostringstream message;
+                    message << "the " << what << " configuration has |b| = 1/|det| = " << std::abs(b) << " > b_max = "
+                            << p.bMax << ": it is "
+                            << (std::isfinite(b) ? "too close to a singularity; raise 'b_max'" : "singular");
+                    in.fail(node, message.str());
+                }
+            }
+        }
+        return p;
+    }
+}

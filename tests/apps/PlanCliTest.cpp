@@ -1,0 +1,211 @@
+// End-to-end tests of `singularis plan` (book ch. 5).
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "../mechanisms/TestModels.h"
+#include "CliRunner.h"
+
+using singularis::test::CliRun;
+using singularis::test::readText;
+using singularis::test::runCli;
+
+namespace
+{
+    /** A scratch directory of this process (ctest runs the tests in parallel processes). */
+    std::string scratch(const std::string &name)
+    {
+        const std::filesystem::path dir =
+            std::filesystem::path(testing::TempDir()) / ("singularis_plan_" + std::to_string(getpid()));
+        std::filesystem::create_directories(dir);
+        return (dir / name).string();
+    }
+
+    nlohmann::json readJson(const std::string &path)
+    {
+        std::ifstream in(path);
+        return nlohmann::json::parse(in);
+    }
+
+    /** sinusoid-plan.yaml with one text replacement, written to the scratch directory. */
+    std::string sinusoidVariant(const std::string &name, const std::string &from, const std::string &to)
+    {
+        std::string text = readText(singularis::test::modelPath("sinusoid-plan"));
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos)
+            text.replace(at, from.size(), to);
+        const std::string path = scratch(name + ".yaml");
+        std::ofstream(path) << text;
+        return path;
+    }
+}
+
+TEST(PlanCli, SinusoidPathIsWrittenWithNamedCoordinatesAndDeterminants)  // Sect. 5.4
+{
+    const std::string out = scratch("sinusoid.json"), svg = scratch("sinusoid.svg");
+    const CliRun r = runCli("plan " + singularis::test::modelPath("sinusoid-plan") + " --out " + out + " --svg " + svg);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("charts"), std::string::npos) << "progress on stderr";
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "solved");
+    ASSERT_GT(j["states"].size(), 10u);
+    ASSERT_EQ(j["det_Ly"].size(), j["states"].size());
+    const double sign = j["det_Ly"][0].get<double>() > 0 ? 1.0 : -1.0;
+    for (std::size_t k = 0; k < j["states"].size(); ++k)
+    {
+        const auto &s = j["states"][k];
+        const double q1 = s["q1"], q2 = s["q2"], q3 = s["q3"], b = s["b"];
+        // An independent evaluation of Φ and det Φ_y (Sect. 5.4) at every state.
+        EXPECT_LT(std::abs(q1 - 0.5 * std::cos(0.25 * (q2 * q2 + q3 * q3))), 1e-8);
+        const double det = 2 * 0.5 * 0.25 * q3 * std::sin(0.25 * (q2 * q2 + q3 * q3));
+        EXPECT_NEAR(j["det_Ly"][k].get<double>(), det, 1e-9);
+        EXPECT_GT(sign * det, 1.0 / 12.0 - 1e-9);
+        EXPECT_NEAR(b * det, 1.0, 1e-8);
+    }
+    EXPECT_NEAR(j["states"][0]["q2"].get<double>(), -4.325, 1e-9);
+    EXPECT_NEAR(j["states"].back()["q2"].get<double>(), 4.325, 1e-9);
+    EXPECT_LT(j["residual_max"].get<double>(), 1e-8);
+    EXPECT_GT(j["length"].get<double>(), 8.65);  // longer than the straight chord in (q2, q3)
+    EXPECT_GT(j["charts"].get<int>(), 10);
+    EXPECT_GE(j["time_s"].get<double>(), 0.0);
+    EXPECT_EQ(j["det_Ly_sign_changes"], 0);
+    const std::string picture = readText(svg);
+    EXPECT_EQ(picture.rfind("<svg", 0), 0u);
+    EXPECT_NE(picture.find("<polyline"), std::string::npos);
+    EXPECT_NE(picture.find("<polygon"), std::string::npos);
+    for (const auto &entry : std::filesystem::directory_iterator(std::filesystem::path(out).parent_path()))
+        EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << "left behind: " << entry.path();
+}
+
+TEST(PlanCli, WithoutAvoidanceThePathCrossesTheSingularityLocus)  // Sect. 5.4
+{
+    const std::string problem = sinusoidVariant("cspace", "  avoid: forward\n  b_max: 12\n", "  avoid: none\n");
+    const std::string out = scratch("cspace.json");
+    const CliRun r = runCli("plan " + problem + " --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "solved");
+    EXPECT_GE(j["det_Ly_sign_changes"].get<int>(), 2);
+    EXPECT_FALSE(j["states"][0].contains("b"));
+}
+
+TEST(PlanCli, OmplPlannersRunThroughTheRegistry)
+{
+    for (const std::string space : {"atlas", "projected"})
+    {
+        const std::string problem = sinusoidVariant("ompl_" + space, "  plot:", "  space: " + space + "\n  plot:");
+        const std::string out = scratch("ompl_" + space + ".json");
+        const CliRun r = runCli("plan " + problem + " --planner ompl:RRTConnect --seed 7 --time-limit 20 --out " + out);
+        ASSERT_EQ(r.status, 0) << r.err;
+        const nlohmann::json j = readJson(out);
+        EXPECT_EQ(j["status"], "solved") << space;
+        EXPECT_LT(j["residual_max"].get<double>(), 1e-8) << space;
+        EXPECT_EQ(j["det_Ly_sign_changes"], 0) << space;
+        EXPECT_EQ(j["planner"], "ompl:RRTConnect");
+    }
+}
+
+TEST(PlanCli, DisconnectedQueryReportsNoPathWithExitZero)  // Algorithm 5.1, line 35
+{
+    const std::string out = scratch("disconnected.json");
+    const CliRun r = runCli("plan " + singularis::test::modelPath("three-rrr-disconnected") + " --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "no_path");
+    EXPECT_TRUE(j["states"].empty());
+    EXPECT_GT(j["charts"].get<int>(), 100);
+}
+
+TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
+{
+    const std::string out = scratch("timeout.json");
+    const CliRun r = runCli("plan " + singularis::test::modelPath("three-rrr-mode-change") + " --time-limit 0.01 --out " + out);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(readJson(out)["status"], "timeout");
+}
+
+TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
+{
+    struct Case
+    {
+        std::string name, from, to, expected;
+    };
+    const std::vector<Case> cases = {
+        {"unknown_key", "  r: 0.25\n", "  r: 0.25\n  radius: 1\n", ":22:3: unknown key 'radius' in 'planning'"},
+        {"bad_avoid", "avoid: forward", "avoid: sideways", ":19:10: unknown value 'sideways' of 'avoid'"},
+        {"small_b_max", "b_max: 12", "b_max: 5", ":17:10: the start configuration has |b| = 1/|det| = 10.58"},
+        {"bad_number", "epsilon: 0.25", "epsilon: -1", ":22:12: expected 'epsilon' as a positive number"},
+        {"unknown_coordinate", "goal: {q2: 4.325", "goal: {q9: 4.325", ":18:10: 'goal' names 'q9'"},
+        {"unknown_parameter", "  plot:", "  parameters: {range: 2}\n  plot:", ":23:23: planner AtlasAStar has no parameter 'range'"},
+    };
+    for (const Case &c : cases)
+    {
+        const std::string problem = sinusoidVariant(c.name, c.from, c.to);
+        const CliRun r = runCli("plan " + problem + " --out " + scratch(c.name + ".json"));
+        EXPECT_EQ(r.status, 2) << c.name << ": " << r.err;
+        EXPECT_NE(r.err.find(problem + c.expected), std::string::npos) << c.name << ": " << r.err;
+        EXPECT_FALSE(std::filesystem::exists(scratch(c.name + ".json"))) << c.name;
+    }
+    const std::string model = singularis::test::modelPath("sinusoid-plan");
+    EXPECT_EQ(runCli("plan " + model + " --planner ompl:NoSuchPlanner --out " + scratch("x.json")).status, 2);
+    EXPECT_EQ(runCli("plan " + model).status, 2);  // --out is required
+    EXPECT_EQ(runCli("plan " + singularis::test::modelPath("sinusoid") + " --out " + scratch("y.json")).status, 2);
+}
+
+TEST(DemoCli, SinusoidSingularitiesAndAPathAroundThemInOnePicture)
+{
+    // The bundled demo: the forward singularities of the sinusoid of Sect. 5.4 (q3 = 0 and the
+    // rings beta*(q2^2 + q3^2) = k*pi, on q1 = alpha*cos(beta*(q2^2 + q3^2))), and the A* path.
+    const std::string dir = scratch("demo");
+    const CliRun r = runCli("demo --out-dir " + dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json boxes = readJson(dir + "/singularities.json");
+    EXPECT_EQ(boxes["set"], "forward");
+    EXPECT_TRUE(boxes["stats"]["complete"].get<bool>());
+    ASSERT_GT(boxes["boxes"].size(), 1000u);
+    const double alpha = 0.5, beta = 0.25, sigma = 0.05;
+    bool onLine = false, onRing = false;
+    for (const auto &b : boxes["boxes"])
+    {
+        std::array<double, 3> c{};
+        for (int i = 0; i < 3; ++i)
+            c[i] = 0.5 * (b["lo"][i].get<double>() + b["hi"][i].get<double>());
+        const double rho2 = c[1] * c[1] + c[2] * c[2];
+        EXPECT_NEAR(c[0], alpha * std::cos(beta * rho2), sigma);
+        // Distance to the nearest ring k*pi/beta = rho^2, or to the line q3 = 0.
+        const double ring = std::abs(std::sqrt(rho2) - std::sqrt(std::round(beta * rho2 / M_PI) * M_PI / beta));
+        EXPECT_LT(std::min(std::abs(c[2]), ring), sigma) << c[1] << ", " << c[2];
+        onLine = onLine || std::abs(c[2]) < sigma;
+        onRing = onRing || ring < sigma;
+    }
+    EXPECT_TRUE(onLine && onRing);
+
+    const nlohmann::json path = readJson(dir + "/path.json");
+    ASSERT_EQ(path["status"], "solved");
+    EXPECT_LT(path["residual_max"].get<double>(), 1e-8);
+    const double startDet = path["det_Ly"][0].get<double>();
+    for (const auto &det : path["det_Ly"])  // the start's sign, |det| >= 1/b_max
+    {
+        EXPECT_GT(det.get<double>() * startDet, 0.0);
+        EXPECT_GE(std::abs(det.get<double>()), 1.0 / 12.0 - 1e-9);
+    }
+    const std::string svg = readText(dir + "/demo.svg");
+    EXPECT_NE(svg.find("<polyline"), std::string::npos);
+    std::size_t rects = 0;
+    for (auto at = svg.find("<rect x="); at != std::string::npos; at = svg.find("<rect x=", at + 1))
+        ++rects;
+    EXPECT_GT(rects, 1000u);
+
+    EXPECT_EQ(runCli("demo --sigma 0 --out-dir " + dir + "/bad").status, 2);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+}

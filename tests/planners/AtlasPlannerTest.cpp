@@ -1,0 +1,275 @@
+// Algorithm 5.1 on the book's case studies (Sect. 5.4).
+#include <gtest/gtest.h>
+
+#include <ompl/util/Console.h>
+
+#include "PlanningTestUtils.h"
+#include "singularis/planners/AtlasAStar.h"
+#include "singularis/planners/AtlasGBF.h"
+#include "singularis/planners/PlanningContext.h"
+#include "singularis/planners/PlanningProblem.h"
+#include "singularis/state_spaces/CSpaceConstraint.h"
+#include "singularis/state_spaces/SingularityFreeConstraint.h"
+
+using namespace singularis;
+
+namespace
+{
+    struct Sinusoid
+    {
+        mechanisms::MechanismFile file = test::loadModel("sinusoid");
+        Eigen::VectorXd qs = test::configuration(file, {{"q2", -4.325}, {"q3", -0.378}});
+        Eigen::VectorXd qg = test::configuration(file, {{"q2", 4.325}, {"q3", -0.378}});
+    };
+
+    struct ThreeRRR
+    {
+        ThreeRRR()
+        {
+            mechanisms::checkMobility(file);
+            fixed = file.formulation->fixingEquations({{"out.theta", 0.0}});
+        }
+        mechanisms::MechanismFile file = test::loadModel("three-rrr-base");
+        std::vector<solver::Expression> fixed;
+        /** Working mode (σ1, σ2, σ3): signs of the leg triangles, i.e. of sin of the elbow joints. */
+        std::array<int, 3> mode(const Eigen::VectorXd &q) const
+        {
+            std::array<int, 3> s{};
+            for (int i = 0; i < 3; ++i)
+                s[i] = std::sin(file.formulation->coordinateValue(
+                           file.formulation->coordinateIndex("J" + std::to_string(i + 4)), q)) > 0 ? 1 : -1;
+            return s;
+        }
+    };
+
+    template <typename Planner>
+    std::shared_ptr<Planner> atlasPlanner(const std::shared_ptr<ompl::geometric::SimpleSetup> &ss, double r, double epsilon)
+    {
+        auto planner = std::make_shared<Planner>(ss->getSpaceInformation());
+        planner->setRadius(r);
+        planner->setEpsilon(epsilon);
+        ss->setPlanner(planner);
+        return planner;
+    }
+
+    class Quiet : public ::testing::Test
+    {
+    protected:
+        void SetUp() override
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        }
+    };
+    using AtlasAStar = Quiet;
+    using AtlasGBF = Quiet;
+    using AtlasPlanner = Quiet;
+
+    /** A bundled planning problem on ProjectedStateSpace with its own planner type. */
+    template <typename Planner>
+    std::pair<planners::PlanningContext, std::shared_ptr<Planner>> bundledProblem(const std::string &name,
+                                                                                planners::PlanningProblem &problem)
+    {
+        problem = planners::loadPlanningProblem(test::modelPath(name));
+        planners::PlanningContext context = planners::makePlanningContext(problem, planners::ConstrainedSpaceType::Projected);
+        auto planner = std::make_shared<Planner>(context.setup->getSpaceInformation());
+        planners::configurePlanner(*planner, problem, context);
+        context.setup->setPlanner(planner);
+        return {context, planner};
+    }
+
+    /** The checks of Sect. 5.4 on a solved path: on M, clear of the locus by 1/b_max, never changing
+        the sign of det, also between states. */
+    void expectSingularityFree(const planners::PlanningProblem &problem, const planners::PlanningContext &context,
+                               const std::vector<Eigen::VectorXd> &states)
+    {
+        const test::PathCheck c = test::checkPath(*context.constraint, planners::fixedEquations(problem), states);
+        EXPECT_LT(c.maxResidual, 1e-8);
+        EXPECT_GE(c.minAbsDet, (1.0 - 1e-9) / problem.bMax);
+        EXPECT_EQ(c.offBranch, 0);
+        EXPECT_EQ(c.denseOffBranch, 0);
+        EXPECT_LT((states.front() - context.start).norm(), 1e-9);
+        EXPECT_LT((states.back() - context.goal).norm(), 1e-9);
+    }
+}
+
+TEST_F(AtlasAStar, SinusoidPathNeverChangesSignOfDet)  // Sect. 5.4, Fig. 5.6
+{
+    Sinusoid p;
+    auto constraint = std::make_shared<state_spaces::SingularityFreeConstraint>(p.file.formulation, 12.0);
+    const int sign = constraint->determinant(p.qs) > 0 ? 1 : -1;
+    auto ss = test::constrainedSetup(constraint, constraint->lift(p.qs), constraint->lift(p.qg), sign);
+    auto planner = atlasPlanner<planners::AtlasAStar>(ss, 0.25, 0.25);
+    ASSERT_EQ(ss->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto states = test::pathStates(ss->getSolutionPath());
+    const test::PathCheck c = test::checkPath(*constraint, {}, states, 20);
+    EXPECT_LT(c.maxResidual, 1e-8);
+    EXPECT_GE(c.minAbsDet, 1.0 / 12.0);
+    EXPECT_EQ(c.offBranch, 0);
+    EXPECT_EQ(c.denseOffBranch, 0);
+    EXPECT_LE(c.maxStep, planner->getDelta() + 1e-12);
+    EXPECT_LT((states.front() - constraint->lift(p.qs)).norm(), 1e-9);
+    EXPECT_LT((states.back() - constraint->lift(p.qg)).norm(), 1e-9);
+    std::cout << "charts " << planner->atlas()->chartCount() << " time " << ss->getLastPlanComputationTime()
+              << " states " << states.size() << " length " << ss->getSolutionPath().length() << "\n";
+}
+
+TEST_F(AtlasAStar, SinusoidShortestPathOnCCrossesTheSingularityLocusTwice)  // Sect. 5.4
+{
+    Sinusoid p;
+    auto constraint = std::make_shared<state_spaces::CSpaceConstraint>(p.file.formulation);
+    auto ss = test::constrainedSetup(constraint, p.qs, p.qg, 0);
+    auto planner = atlasPlanner<planners::AtlasAStar>(ss, 0.25, 0.25);
+    ASSERT_EQ(ss->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto states = test::pathStates(ss->getSolutionPath());
+    const test::PathCheck c = test::checkPath(*constraint, {}, states);
+    EXPECT_LT(c.maxResidual, 1e-8);
+    // It crosses the ring β(q2² + q3²) = π of S_f twice (det changes sign there); along
+    // q3 ≈ −0.378 the chart path may also graze the other branch of S_f, q3 = 0, an even number
+    // of times.
+    int ringCrossings = 0;
+    for (std::size_t k = 1; k < states.size(); ++k)
+    {
+        auto ring = [](const Eigen::VectorXd &q) { return std::sin(0.25 * (q[1] * q[1] + q[2] * q[2])); };
+        ringCrossings += ring(states[k]) * ring(states[k - 1]) < 0;
+    }
+    EXPECT_EQ(ringCrossings, 2);
+    EXPECT_GE(c.signChanges, 2);
+    EXPECT_EQ(c.signChanges % 2, 0);
+    std::cout << "charts " << planner->atlas()->chartCount() << " time " << ss->getLastPlanComputationTime()
+              << " length " << ss->getSolutionPath().length() << "\n";
+}
+
+TEST_F(AtlasGBF, SinusoidPathIsSingularityFreeToo)
+{
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasGBF>("sinusoid-plan", problem);
+    ASSERT_EQ(context.setup->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    expectSingularityFree(problem, context, test::pathStates(context.setup->getSolutionPath()));
+}
+
+TEST_F(AtlasAStar, ThreeRRRConstantOrientationQueryIsSolvedAtThetaZero)  // Sect. 5.4, Example 1, Fig. 5.9
+{
+    ThreeRRR rrr;
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasAStar>("three-rrr-plan", problem);
+    EXPECT_EQ(rrr.mode(problem.startConfiguration), (std::array<int, 3>{1, 1, -1}));
+    EXPECT_EQ(rrr.mode(problem.goalConfiguration), (std::array<int, 3>{1, 1, -1}));
+    ASSERT_EQ(context.setup->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto states = test::pathStates(context.setup->getSolutionPath());
+    expectSingularityFree(problem, context, states);
+    for (const auto &x : states)
+        EXPECT_NEAR(rrr.file.formulation->coordinateValue(rrr.file.formulation->coordinateIndex("out.theta"), x), 0.0, 1e-9);
+}
+
+TEST_F(AtlasAStar, ThreeRRRRotatesThePlatformAndChangesTheWorkingModeOfTwoLegs)  // Sect. 5.4, Example 2, Fig. 5.13
+{
+    ThreeRRR rrr;
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasAStar>("three-rrr-mode-change", problem);
+    EXPECT_EQ(context.constraint->getManifoldDimension(), 3u);
+    ASSERT_EQ(context.setup->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto states = test::pathStates(context.setup->getSolutionPath());
+    expectSingularityFree(problem, context, states);
+    // The legs whose working mode differs between start and goal, and the modes met on the way.
+    const auto first = rrr.mode(states.front()), last = rrr.mode(states.back());
+    int changed = 0;
+    for (int i = 0; i < 3; ++i)
+        changed += first[i] != last[i];
+    EXPECT_EQ(changed, 2);
+    const int theta = rrr.file.formulation->coordinateIndex("out.theta");
+    double turned = 0.0;
+    for (const auto &x : states)
+        turned = std::max(turned, std::abs(rrr.file.formulation->coordinateValue(theta, x)));
+    EXPECT_GE(turned, 0.6 - 1e-9);
+}
+
+TEST_F(AtlasAStar, ThreeRRRQueryAcrossTheSingularityLocusHasNoPath)  // Algorithm 5.1, line 35
+{
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasAStar>("three-rrr-disconnected", problem);
+    const int nq = context.constraint->configurationDimension();
+    EXPECT_LT(context.constraint->determinant(context.start.head(nq)) * context.constraint->determinant(context.goal.head(nq)), 0.0);
+    const auto status = context.setup->solve(30.0);
+    EXPECT_EQ(status, ompl::base::PlannerStatus::ABORT);
+    EXPECT_TRUE(planner->noPathProved());
+    EXPECT_TRUE(context.setup->getProblemDefinition()->hasSolutionNonExistenceProof());
+    // Every chart of the start's component is closed: the atlas is complete there.
+    const planners::Atlas &atlas = *planner->atlas();
+    for (std::size_t i = 2; i < atlas.chartCount(); ++i)  // chart 1, the goal's, is alone on its component
+        EXPECT_TRUE(atlas.chart(static_cast<int>(i)).closed()) << i;
+    EXPECT_TRUE(atlas.chart(0).closed());
+    EXPECT_LT(context.setup->getLastPlanComputationTime(), 10.0);
+}
+
+TEST_F(AtlasPlanner, StopsAtTheTimeLimitAndTheChartLimitWithTimeout)
+{
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasAStar>("three-rrr-mode-change", problem);
+    EXPECT_EQ(context.setup->solve(0.02), ompl::base::PlannerStatus::TIMEOUT);
+    EXPECT_FALSE(planner->noPathProved());
+    context.setup->clear();
+    planner->setMaxCharts(50);
+    EXPECT_EQ(context.setup->solve(30.0), ompl::base::PlannerStatus::TIMEOUT);
+    EXPECT_LE(planner->atlas()->chartCount(), 50u);
+    EXPECT_FALSE(planner->noPathProved());
+}
+
+TEST_F(AtlasPlanner, FullAtlasAnswersLaterQueriesWithoutNewCharts)  // Sect. 5.3.3, "milliseconds"
+{
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasAStar>("sinusoid-plan", problem);
+    planner->setFullAtlas(true);
+    ASSERT_EQ(context.setup->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const std::size_t charts = planner->atlas()->chartCount();
+    for (std::size_t i = 0; i < charts; ++i)
+        ASSERT_TRUE(planner->atlas()->chart(static_cast<int>(i)).closed());
+    expectSingularityFree(problem, context, test::pathStates(context.setup->getSolutionPath()));
+
+    // A second query inside the same component: (q2, q3) = (0, -4.2), on the far side of the ring.
+    const Eigen::VectorXd q = test::configuration(problem.file, {{"q2", 0.0}, {"q3", -4.2}});
+    ompl::base::ScopedState<> goal(context.setup->getStateSpace());
+    goal->as<ompl::base::ConstrainedStateSpace::StateType>()->copy(context.constraint->lift(q));
+    context.setup->setGoalState(goal);
+    context.setup->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_EQ(context.setup->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(planner->atlas()->chartCount(), charts);
+    EXPECT_LT(context.setup->getLastPlanComputationTime(), 0.5);
+    const auto states = test::pathStates(context.setup->getSolutionPath());
+    EXPECT_LT((states.back() - context.constraint->lift(q)).norm(), 1e-9);
+    const test::PathCheck c = test::checkPath(*context.constraint, {}, states);
+    EXPECT_EQ(c.offBranch + c.denseOffBranch, 0);
+    EXPECT_LT(c.maxResidual, 1e-8);
+}
+
+TEST_F(AtlasPlanner, DeclaresItsParametersByName)
+{
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasGBF>("sinusoid-plan", problem);
+    for (const char *name : {"r", "epsilon", "alpha", "b_max", "max_charts", "delta", "full_atlas"})
+        EXPECT_TRUE(planner->params().hasParam(name)) << name;
+    EXPECT_TRUE(planner->params().setParam("r", "0.3"));
+    EXPECT_DOUBLE_EQ(planner->getRadius(), 0.3);
+    EXPECT_TRUE(planner->params().setParam("max_charts", "1234"));
+    EXPECT_EQ(planner->getMaxCharts(), 1234u);
+}
+
+TEST_F(AtlasAStar, UsesThePluggableTransitionCostAndHeuristic)  // (5.14)–(5.16)
+{
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasAStar>("sinusoid-plan", problem);
+    // Distances in q only (b left out), as ch. 6 will use its own geodesics.
+    int costCalls = 0, heuristicCalls = 0;
+    const int nq = context.constraint->configurationDimension();
+    planner->setTransitionCost([&](const Eigen::VectorXd &a, const Eigen::VectorXd &b) {
+        ++costCalls;
+        return (a.head(nq) - b.head(nq)).norm();
+    });
+    planner->setHeuristic([&](const Eigen::VectorXd &a, const Eigen::VectorXd &goal) {
+        ++heuristicCalls;
+        return (a.head(nq) - goal.head(nq)).norm();
+    });
+    ASSERT_EQ(context.setup->solve(5.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(costCalls, 0);
+    EXPECT_GT(heuristicCalls, 0);
+    expectSingularityFree(problem, context, test::pathStates(context.setup->getSolutionPath()));
+}

@@ -1,0 +1,124 @@
+// Henderson's atlas (Sect. 5.3) on the unit sphere, where everything is known in closed form.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/Constraint.h>
+
+#include "singularis/planners/Atlas.h"
+
+using singularis::planners::Atlas;
+using singularis::planners::AtlasParameters;
+
+namespace
+{
+    class Sphere final : public ompl::base::Constraint
+    {
+    public:
+        Sphere() : ompl::base::Constraint(3, 1, 1e-12)
+        {
+        }
+        void function(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> out) const override
+        {
+            out[0] = x.squaredNorm() - 1.0;
+        }
+        void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const override
+        {
+            out = 2.0 * x.transpose();
+        }
+    };
+
+    /** An atlas of the unit sphere in the domain [−2, 2]² × [zMin, 2]. */
+    std::unique_ptr<Atlas> sphereAtlas(double r, double zMin = -2.0)
+    {
+        ompl::base::RealVectorBounds bounds(3);
+        bounds.setLow(-2.0);
+        bounds.setHigh(2.0);
+        bounds.setLow(2, zMin);
+        AtlasParameters p;
+        p.radius = r;
+        p.epsilon = 0.1;
+        return std::make_unique<Atlas>(std::make_shared<Sphere>(), bounds, p);
+    }
+}
+
+TEST(Atlas, ChartsHaveOrthonormalTangentBasesAndPsiInvertsPsiInverse)  // (5.6)–(5.8)
+{
+    auto atlas = sphereAtlas(0.3);
+    const int c = atlas->addChart(Eigen::Vector3d(0.0, 0.0, 1.0));
+    ASSERT_EQ(c, 0);
+    const auto &chart = atlas->chart(c);
+    EXPECT_LT((chart.basis().transpose() * chart.basis() - Eigen::Matrix2d::Identity()).norm(), 1e-12);
+    EXPECT_LT((chart.basis().transpose() * chart.centre()).norm(), 1e-12);  // F_x Φ = 2 x_iᵀ Φ = 0
+    Eigen::VectorXd x(3);
+    const Eigen::Vector2d s(0.2, -0.1);
+    ASSERT_TRUE(atlas->psi(c, s, x));
+    EXPECT_NEAR(x.norm(), 1.0, 1e-12);
+    EXPECT_LT((chart.psiInverse(x) - s).norm(), 1e-12);  // x is the orthogonal projection (5.7)
+    EXPECT_EQ(atlas->addChart(Eigen::Vector3d(0.0, 0.0, 0.0)), -1);  // F_x = 0: no tangent space
+}
+
+TEST(Atlas, FullAtlasCoversTheWholeSphereWithoutHoles)  // Sect. 5.3, Fig. 5.4
+{
+    auto atlas = sphereAtlas(0.3);
+    atlas->addChart(Eigen::Vector3d(0.0, 0.0, -1.0));
+    ASSERT_TRUE(atlas->expandAll(ompl::base::plannerNonTerminatingCondition()));
+    // The balls cover the sphere of area 4π with overlaps: more charts than 4π/(π r²).
+    EXPECT_GT(atlas->chartCount(), static_cast<std::size_t>(4.0 / (0.3 * 0.3)));
+    EXPECT_LT(atlas->chartCount(), 600u);
+    EXPECT_EQ(atlas->frontierCount(), 0u);
+    for (std::size_t i = 0; i < atlas->chartCount(); ++i)
+    {
+        const auto &chart = atlas->chart(static_cast<int>(i));
+        EXPECT_NEAR(chart.centre().norm(), 1.0, 1e-10);
+        EXPECT_TRUE(chart.closed());
+        EXPECT_GE(chart.neighbours().size(), 3u);
+    }
+    // Every point of the sphere lies in the domain of some chart.
+    std::mt19937 rng(11);
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (int k = 0; k < 500; ++k)
+    {
+        const Eigen::Vector3d p = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+        EXPECT_GE(atlas->owningChart(p), 0) << p.transpose();
+    }
+}
+
+TEST(Atlas, ChartsOutsideTheDomainAreClosedAndNotExpanded)  // Sect. 5.3, closed charts
+{
+    auto atlas = sphereAtlas(0.2, 0.5);  // D keeps the cap z ≥ 0.5 only
+    atlas->addChart(Eigen::Vector3d(0.0, 0.0, 1.0));
+    ASSERT_TRUE(atlas->expandAll(ompl::base::plannerNonTerminatingCondition()));
+    std::size_t outside = 0;
+    for (std::size_t i = 0; i < atlas->chartCount(); ++i)
+    {
+        const auto &chart = atlas->chart(static_cast<int>(i));
+        EXPECT_TRUE(chart.closed());
+        if (!chart.inDomain())
+        {
+            ++outside;
+            EXPECT_GT(chart.centre()[2], 0.5 - 0.2 - 1e-9);  // one step beyond the boundary at most
+        }
+    }
+    EXPECT_GT(outside, 0u);
+    EXPECT_LT(atlas->chartCount(), 200u);  // the cap only, not the sphere
+}
+
+TEST(Atlas, RefinedSegmentsStayOnTheManifoldAndWithinDelta)
+{
+    auto atlas = sphereAtlas(0.3);
+    const int c = atlas->addChart(Eigen::Vector3d(1.0, 0.0, 0.0));
+    Eigen::VectorXd to(3);
+    ASSERT_TRUE(atlas->psi(c, Eigen::Vector2d(0.25, 0.2), to));
+    std::vector<Eigen::VectorXd> points;
+    ASSERT_TRUE(atlas->refineSegment(c, atlas->chart(c).centre(), to, 0.01, points));
+    EXPECT_GE(points.size(), 30u);
+    Eigen::VectorXd previous = atlas->chart(c).centre();
+    for (const auto &p : points)
+    {
+        EXPECT_NEAR(p.norm(), 1.0, 1e-11);
+        EXPECT_LE((p - previous).norm(), 0.01 + 1e-12);
+        previous = p;
+    }
+    EXPECT_LT((points.back() - to).norm(), 1e-10);
+}

@@ -1,0 +1,158 @@
+// The chart domain P_i of Sect. 5.3 (vertex enumeration as in the CuikSuite).
+#include <functional>
+#include <random>
+
+#include <Eigen/LU>
+
+#include <gtest/gtest.h>
+
+#include "singularis/planners/Polytope.h"
+
+using singularis::planners::Polytope;
+
+namespace
+{
+    /** Brute-force check: every vertex satisfies every constraint and lies on at least n of them. */
+    void expectConsistent(const Polytope &p, const std::vector<std::pair<Eigen::VectorXd, double>> &cuts, double h)
+    {
+        const int n = p.dimension();
+        for (std::size_t i = 0; i < p.vertexCount(); ++i)
+        {
+            const Eigen::VectorXd &v = p.vertex(i);
+            int tight = 0;
+            for (int k = 0; k < n; ++k)
+            {
+                EXPECT_LE(std::abs(v[k]), h + 1e-9);
+                tight += std::abs(std::abs(v[k]) - h) < 1e-9;
+            }
+            for (const auto &[a, b] : cuts)
+            {
+                EXPECT_LE(a.dot(v), b + 1e-9);
+                tight += std::abs(a.dot(v) - b) < 1e-9;
+            }
+            EXPECT_GE(tight, n) << "vertex " << i << " is not a vertex";
+        }
+    }
+}
+
+TEST(Polytope, CubeHasTwoToTheNVerticesAndNTwoToTheNMinusOneEdges)
+{
+    for (int n = 1; n <= 6; ++n)
+    {
+        const Polytope p(n, 1.0);
+        EXPECT_EQ(p.vertexCount(), static_cast<std::size_t>(1 << n));
+        EXPECT_EQ(p.edges().size(), static_cast<std::size_t>(n * (1 << (n - 1))));
+        EXPECT_EQ(p.exteriorVertex(1.0), n > 1 ? 0 : -1);  // corners at sqrt(n): outside B for n > 1
+    }
+}
+
+TEST(Polytope, SquareCutByADiagonalHalfPlaneIsAPentagon)
+{
+    Polytope p(2, 1.0);
+    const Eigen::Vector2d a(1.0, 1.0);
+    EXPECT_TRUE(p.cut(a, 1.0));
+    EXPECT_EQ(p.vertexCount(), 5u);  // (1,1) replaced by (1,0) and (0,1)
+    EXPECT_EQ(p.edges().size(), 5u);
+    expectConsistent(p, {{a, 1.0}}, 1.0);
+    EXPECT_TRUE(p.contains(Eigen::Vector2d(0.4, 0.4)));
+    EXPECT_FALSE(p.contains(Eigen::Vector2d(0.6, 0.6)));
+    EXPECT_FALSE(p.cut(a, 1.5));  // redundant: nothing cut off
+}
+
+TEST(Polytope, RandomCutsGiveExactlyTheVerticesOfBruteForceEnumeration)
+{
+    // Brute force: every n of the constraints (cube faces and cuts), solved, kept if feasible.
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (int n = 2; n <= 3; ++n)
+    {
+        Polytope p(n, 1.0);
+        std::vector<std::pair<Eigen::VectorXd, double>> cuts, all;
+        for (int i = 0; i < n; ++i)
+            for (const double sign : {1.0, -1.0})
+                all.emplace_back(sign * Eigen::VectorXd::Unit(n, i), 1.0);
+        for (int k = 0; k < 7 * n; ++k)
+        {
+            Eigen::VectorXd c(n);
+            for (int i = 0; i < n; ++i)
+                c[i] = g(rng);
+            c *= 1.5 / c.norm();  // neighbours at distance 1.5 r: s·c = ‖c‖²/2
+            cuts.emplace_back(c, 0.5 * c.squaredNorm());
+            all.push_back(cuts.back());
+            p.cut(c, 0.5 * c.squaredNorm());
+        }
+        expectConsistent(p, cuts, 1.0);
+        std::vector<Eigen::VectorXd> brute;
+        std::vector<int> pick(n);
+        std::function<void(int, int)> choose = [&](int depth, int from) {
+            if (depth == n)
+            {
+                Eigen::MatrixXd A(n, n);
+                Eigen::VectorXd b(n);
+                for (int i = 0; i < n; ++i)
+                {
+                    A.row(i) = all[pick[i]].first.transpose();
+                    b[i] = all[pick[i]].second;
+                }
+                const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+                if (lu.rank() < n)
+                    return;
+                const Eigen::VectorXd v = lu.solve(b);
+                for (const auto &[a, beta] : all)
+                    if (a.dot(v) > beta + 1e-9)
+                        return;
+                for (const auto &w : brute)
+                    if ((w - v).norm() < 1e-9)
+                        return;
+                brute.push_back(v);
+                return;
+            }
+            for (int i = from; i < static_cast<int>(all.size()); ++i)
+            {
+                pick[depth] = i;
+                choose(depth + 1, i + 1);
+            }
+        };
+        choose(0, 0);
+        EXPECT_EQ(p.vertexCount(), brute.size()) << "n = " << n;
+        for (const auto &v : brute)
+        {
+            bool found = false;
+            for (std::size_t i = 0; i < p.vertexCount(); ++i)
+                found = found || (p.vertex(i) - v).norm() < 1e-9;
+            EXPECT_TRUE(found) << "n = " << n << ": missing vertex " << v.transpose();
+        }
+    }
+}
+
+TEST(Polytope, ManyNeighboursAllAroundCloseTheChart)  // Fig. 5.4c
+{
+    std::mt19937 rng(5);
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (int n = 2; n <= 4; ++n)
+    {
+        Polytope p(n, 1.0);
+        for (int k = 0; k < 80 * n; ++k)
+        {
+            Eigen::VectorXd c(n);
+            for (int i = 0; i < n; ++i)
+                c[i] = g(rng);
+            c *= 1.2 / c.norm();
+            p.cut(c, 0.5 * c.squaredNorm());
+        }
+        EXPECT_EQ(p.exteriorVertex(1.0), -1) << "n = " << n;
+        EXPECT_TRUE(p.contains(Eigen::VectorXd::Zero(n)));
+    }
+}
+
+TEST(Polytope, BlockedVerticesNoLongerKeepTheChartOpen)
+{
+    Polytope p(2, 1.0);
+    for (int i = 0; i < 4; ++i)
+    {
+        const int v = p.exteriorVertex(1.0);
+        ASSERT_GE(v, 0);
+        p.block(static_cast<std::size_t>(v));
+    }
+    EXPECT_EQ(p.exteriorVertex(1.0), -1);
+}

@@ -1,0 +1,10 @@
+# Singularity-free planning (book ch. 5): constraints, atlas, planners, the `plan` command.
+singularis_test(test_planning
+  state_spaces/SingularityFreeConstraintTest.cpp
+  planners/PolytopeTest.cpp
+  planners/AtlasTest.cpp
+  planners/AtlasPlannerTest.cpp
+  planners/OmplPlannersTest.cpp
+  LIBS singularis_planners)
+singularis_test(test_plan_cli apps/PlanCliTest.cpp)
+add_dependencies(test_plan_cli singularis)

@@ -1,0 +1,148 @@
+// The singularity-free manifold M of Sect. 5.2 as an OMPL constraint.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "../planners/PlanningTestUtils.h"
+#include "singularis/state_spaces/CSpaceConstraint.h"
+#include "singularis/state_spaces/SingularityFreeConstraint.h"
+#include "singularis/state_spaces/VelocityDeterminant.h"
+
+using namespace singularis;
+using state_spaces::Avoid;
+
+namespace
+{
+    /** Central differences of F, the independent reference for the analytic Jacobian. */
+    Eigen::MatrixXd numericalJacobian(const ompl::base::Constraint &c, const Eigen::VectorXd &x)
+    {
+        const int n = static_cast<int>(c.getAmbientDimension()), k = static_cast<int>(c.getCoDimension());
+        Eigen::MatrixXd J(k, n);
+        Eigen::VectorXd fp(k), fm(k);
+        for (int i = 0; i < n; ++i)
+        {
+            const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
+            Eigen::VectorXd xp = x, xm = x;
+            xp[i] += h;
+            xm[i] -= h;
+            c.function(xp, fp);
+            c.function(xm, fm);
+            J.col(i) = (fp - fm) / (2.0 * h);
+        }
+        return J;
+    }
+
+    /** Max relative deviation of the analytic Jacobian from central differences at points near C
+        (a configuration perturbed by up to 0.05, b drawn in [-b_max, b_max]). */
+    double jacobianError(const state_spaces::MechanismConstraint &c, const Eigen::VectorXd &q, double bMax, unsigned seed)
+    {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        const int n = static_cast<int>(c.getAmbientDimension()), k = static_cast<int>(c.getCoDimension());
+        double worst = 0.0;
+        for (int trial = 0; trial < 5; ++trial)
+        {
+            Eigen::VectorXd x(n);
+            for (int i = 0; i < c.configurationDimension(); ++i)
+                x[i] = q[i] + 0.05 * u(rng);
+            for (int i = c.configurationDimension(); i < n; ++i)
+                x[i] = bMax * u(rng);
+            Eigen::MatrixXd J(k, n);
+            c.jacobian(x, J);
+            const Eigen::MatrixXd N = numericalJacobian(c, x);
+            worst = std::max(worst, (J - N).lpNorm<Eigen::Infinity>() / std::max(1.0, N.lpNorm<Eigen::Infinity>()));
+        }
+        return worst;
+    }
+}
+
+TEST(SingularityFreeConstraint, SinusoidHasTheBookDeterminant)  // Sect. 5.4: det Φ_y = 2αβ q3 sin(β(q2² + q3²))
+{
+    const auto file = test::loadModel("sinusoid");
+    const state_spaces::SingularityFreeConstraint c(file.formulation, 12.0);
+    EXPECT_EQ(c.getAmbientDimension(), 4u);
+    EXPECT_EQ(c.getManifoldDimension(), 2u);
+    const Eigen::VectorXd q = test::configuration(file, {{"q2", -4.325}, {"q3", -0.378}});
+    const double det = 2 * 0.5 * 0.25 * q[2] * std::sin(0.25 * (q[1] * q[1] + q[2] * q[2]));
+    EXPECT_NEAR(c.determinant(q), det, 1e-12);
+    // |b| ≈ 10.6 at the CUIK query (method.md 4.4), inside b_max = 12.
+    const Eigen::VectorXd x = c.lift(q);
+    EXPECT_NEAR(std::abs(x[3]), 10.6, 0.05);
+    EXPECT_TRUE(c.isSatisfied(x));
+    EXPECT_TRUE(c.inDomain(x));
+}
+
+TEST(SingularityFreeConstraint, AnalyticJacobianMatchesCentralDifferences)
+{
+    const auto sinusoid = test::loadModel("sinusoid");
+    const Eigen::VectorXd qs = test::configuration(sinusoid, {});
+    EXPECT_LT(jacobianError(state_spaces::SingularityFreeConstraint(sinusoid.formulation, 12.0), qs, 12.0, 1), 1e-6);
+    EXPECT_LT(jacobianError(state_spaces::CSpaceConstraint(sinusoid.formulation), qs, 0.0, 2), 1e-6);
+
+    auto rrr = test::loadModel("three-rrr-base");
+    mechanisms::checkMobility(rrr);
+    const Eigen::VectorXd q = test::configuration(rrr, {});
+    const std::vector<solver::Expression> fixed = rrr.formulation->fixingEquations({{"out.theta", 0.0}});
+    for (Avoid avoid : {Avoid::Forward, Avoid::Inverse, Avoid::Both})
+    {
+        const state_spaces::SingularityFreeConstraint c(rrr.formulation, 3.333, avoid, fixed);
+        EXPECT_LT(jacobianError(c, q, 3.333, 3), 1e-6) << state_spaces::toString(avoid);
+    }
+    const state_spaces::SingularityFreeConstraint full(rrr.formulation, 3.333);
+    EXPECT_EQ(full.getManifoldDimension(), 3u);
+    EXPECT_LT(jacobianError(full, q, 3.333, 4), 1e-6);
+}
+
+TEST(SingularityFreeConstraint, LiftAndProjectionLieOnTheManifold)
+{
+    auto rrr = test::loadModel("three-rrr-base");
+    mechanisms::checkMobility(rrr);
+    const Eigen::VectorXd q = test::configuration(rrr, {{"out.theta", 0.0}});
+    auto c = std::make_shared<state_spaces::SingularityFreeConstraint>(
+        rrr.formulation, 3.333, Avoid::Forward, rrr.formulation->fixingEquations({{"out.theta", 0.0}}));
+    const Eigen::VectorXd x = c->lift(q);
+    Eigen::VectorXd f(c->getCoDimension());
+    c->function(x, f);
+    EXPECT_LT(f.lpNorm<Eigen::Infinity>(), 1e-9);
+    EXPECT_NEAR(x[c->bIndex()] * c->determinant(q), 1.0, 1e-12);
+    // Projection (minimum-norm Newton) of points near M lands on M, in the same component.
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.02);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        Eigen::VectorXd y = x;
+        for (int i = 0; i < y.size(); ++i)
+            y[i] += noise(rng);
+        ASSERT_TRUE(c->project(y));
+        EXPECT_TRUE(c->isSatisfied(y));
+        EXPECT_GT(c->determinant(y.head(c->configurationDimension())) * c->determinant(q), 0.0);
+    }
+}
+
+TEST(SingularityFreeConstraint, RejectsMissingBlocksAndBadBMax)
+{
+    const auto sinusoid = test::loadModel("sinusoid");  // inputs only: no L_z
+    EXPECT_THROW(state_spaces::SingularityFreeConstraint(sinusoid.formulation, 12.0, Avoid::Inverse), std::invalid_argument);
+    EXPECT_THROW(state_spaces::SingularityFreeConstraint(sinusoid.formulation, 0.0), std::invalid_argument);
+    EXPECT_EQ(state_spaces::parseAvoid("both"), Avoid::Both);
+    EXPECT_FALSE(state_spaces::parseAvoid("none").has_value());
+}
+
+TEST(VelocityDeterminant, JacobiGradientStaysFiniteOnTheSingularityLocus)
+{
+    // L = [[x0, x1], [x1, x0]]: det = x0² − x1², singular on x0 = ±x1 where L⁻¹ does not exist.
+    mechanisms::VelocityEquation L;
+    L.rows = 2;
+    L.cols = 2;
+    const auto x0 = solver::Expression::variable(0), x1 = solver::Expression::variable(1);
+    L.entries = {x0, x1, x1, x0};
+    const state_spaces::VelocityDeterminant det(L, {0, 1}, 2);
+    Eigen::VectorXd g(2);
+    for (const Eigen::Vector2d &q : {Eigen::Vector2d(0.7, -0.2), Eigen::Vector2d(1.0, 1.0), Eigen::Vector2d(0.3, -0.3)})
+    {
+        EXPECT_NEAR(det.valueAndGradient(q, g), q[0] * q[0] - q[1] * q[1], 1e-14);
+        EXPECT_NEAR(g[0], 2 * q[0], 1e-12);
+        EXPECT_NEAR(g[1], -2 * q[1], 1e-12);
+    }
+    EXPECT_THROW(state_spaces::VelocityDeterminant(L, {0}, 2), std::invalid_argument);
+}
