@@ -3,6 +3,7 @@ add_executable(singularis
   src/CheckCommand.cpp
   src/SolveConfigCommand.cpp
   src/OutputFile.cpp
+  src/InterruptWatcher.cpp
   src/PlanCommand.cpp
   src/SingularitiesCommand.cpp
   src/DemoCommand.cpp

@@ -7,6 +7,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "Commands.h"
+#include "InterruptWatcher.h"
 #include "OutputFile.h"
 #include "PlanCommand.h"
 #include "PortraitProjection.h"
@@ -81,12 +82,14 @@ namespace singularis::apps
         };
         std::cerr << "demo: " << toString(set) << " singularities of " << problem.file.name << " (" << system.description
                   << "), sigma " << sigma << "\n";
+        const InterruptWatcher watcher;  // Ctrl-C stops either computation; what was found is written
+        solverOptions.interrupt = &watcher.flag();
         const solver::BoxSet boxes = solver::branchAndPrune(system.system, solverOptions);
         std::cerr << "demo: " << boxes.boxes.size() << " solution boxes in " << boxes.stats.timeSeconds << " s"
-                  << (boxes.stats.complete ? "" : " (stopped by the time limit: incomplete)") << "\n";
+                  << (boxes.stats.complete ? "" : " (stopped by a limit or Ctrl-C: incomplete)") << "\n";
 
         // 2. A path that keeps away from it (ch. 5).
-        const PlanRun run = runPlanner(problem, problem.planner, timeLimit);
+        const PlanRun run = runPlanner(problem, problem.planner, timeLimit, &watcher.flag());
 
         // 3. Both on the plotted coordinates.
         std::vector<std::string> plot = problem.plot;
@@ -103,7 +106,8 @@ namespace singularis::apps
         std::filesystem::create_directories(dir, error);
         if (error)
             throw UsageError{"cannot create '" + dir.string() + "': " + error.message()};
-        const std::string boxesText = boxesJson(system, boxes, solverOptions, false).dump(1) + "\n";
+        const bool interrupted = watcher.flag();
+        const std::string boxesText = boxesJson(system, boxes, solverOptions, interrupted).dump(1) + "\n";
         const std::string pathText = planJson(problem, run.context, run.report).dump(2) + "\n";
         const std::string svgText = planSvg(problem, run.context, run.report, run.atlas(), projected);
         writeAtomically((dir / "singularities.json").string(), boxesText);
@@ -115,6 +119,6 @@ namespace singularis::apps
                   << " states, " << run.report.seconds << " s)\n"
                   << "wrote " << (dir / "singularities.json").string() << ", " << (dir / "path.json").string() << ", "
                   << (dir / "demo.svg").string() << "\n";
-        return run.report.status == "solved" ? 0 : 1;
+        return interrupted ? 130 : run.report.status == "solved" ? 0 : 1;
     }
 }

@@ -17,6 +17,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "Commands.h"
+#include "InterruptWatcher.h"
 #include "OutputFile.h"
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/planners/AtlasPlanner.h"
@@ -208,6 +209,7 @@ namespace singularis::apps
         out["det_Ly_sign_changes"] = signChanges;
         out["charts"] = report.charts;
         out["time_s"] = report.seconds;
+        out["interrupted"] = report.interrupted;
         return out;
     }
 
@@ -394,7 +396,8 @@ namespace singularis::apps
         return atlasPlanner ? atlasPlanner->atlas() : nullptr;
     }
 
-    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit)
+    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
+                       const std::atomic<bool> *interrupt)
     {
         const std::string registered = plannerName.rfind("ompl:", 0) == 0 ? plannerName.substr(5) : plannerName;
         const plugins::PluginRegistry registry = plugins::builtinPlugins();
@@ -424,7 +427,11 @@ namespace singularis::apps
                   << context.constraint->getManifoldDimension() << " in R^" << context.constraint->getAmbientDimension()
                   << "), time limit " << timeLimit << " s\n";
 
-        const ompl::base::PlannerStatus status = context.setup->solve(timeLimit);
+        ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(timeLimit);
+        if (interrupt)
+            ptc = ompl::base::plannerOrTerminationCondition(
+                ptc, ompl::base::PlannerTerminationCondition([interrupt] { return interrupt->load(); }));
+        const ompl::base::PlannerStatus status = context.setup->solve(ptc);
         PlanReport &report = run.report;
         report.planner = plannerName;
         report.seconds = context.setup->getLastPlanComputationTime();
@@ -443,6 +450,7 @@ namespace singularis::apps
         }
         else
             report.status = atlasPlanner && atlasPlanner->noPathProved() ? "no_path" : "timeout";
+        report.interrupted = interrupt && interrupt->load() && report.status == "timeout";
         return run;
     }
 
@@ -479,7 +487,8 @@ namespace singularis::apps
         PlanRun run;
         try
         {
-            run = runPlanner(problem, plannerName, timeLimit);
+            const InterruptWatcher watcher;
+            run = runPlanner(problem, plannerName, timeLimit, &watcher.flag());
         }
         catch (const UsageError &e)
         {
@@ -497,6 +506,6 @@ namespace singularis::apps
         if (!report.states.empty())
             std::cerr << ", " << report.states.size() << " states, length " << json["length"].get<double>();
         std::cerr << "\n";
-        return report.status == "timeout" ? 1 : 0;
+        return report.interrupted ? 130 : report.status == "timeout" ? 1 : 0;
     }
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ namespace singularis::apps
         std::vector<Eigen::VectorXd> states; ///< dense path in the ambient space (empty unless solved)
         std::size_t charts = 0;
         double seconds = 0.0;
+        bool interrupted = false;            ///< stopped by Ctrl-C (status timeout)
     };
 
     /** A finished planner run: its OMPL objects (the atlas planners keep their atlas) and report. */
@@ -37,12 +39,13 @@ namespace singularis::apps
     };
 
     /** Runs `plannerName` (`atlas_astar`, `atlas_gbf` or `ompl:NAME`, from the plugin registry) on
-        the problem for at most `timeLimit` seconds, with progress on stderr. Throws UsageError
-        for an unknown planner. */
-    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit);
+        the problem for at most `timeLimit` seconds, or until `*interrupt` is raised, with progress
+        on stderr. Throws UsageError for an unknown planner. */
+    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
+                       const std::atomic<bool> *interrupt = nullptr);
 
     /** path.json: status, states as named coordinates (and b), det_Ly (det_Lz), residual_max,
-        length, charts, time_s. */
+        length, charts, time_s, interrupted. */
     nlohmann::json planJson(const planners::PlanningProblem &problem, const planners::PlanningContext &context,
                             const PlanReport &report);
 

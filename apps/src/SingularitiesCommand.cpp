@@ -1,9 +1,7 @@
 // `singularis singularities`: box approximation of a singularity set (book Sect. 2.1-2.3, 3.3),
 // its points, and portraits (Sect. 3.4).
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,9 +9,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
-#include <thread>
 
-#include <pthread.h>
 #include <unistd.h>
 
 #include <boost/algorithm/string.hpp>
@@ -21,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "InterruptWatcher.h"
 #include "SingularitiesCommand.h"
 #include "OutputFile.h"
 #include "Portrait.h"
@@ -44,59 +41,6 @@ namespace singularis::apps
             "         [--epsilon E] [--rho R] [--fix name=value,...] [--plot NAME,NAME[,NAME] --svg FILE [--html FILE]]\n"
             "         [--quiet]\n"
             "  SET: forward, inverse, RI, RO, II, IO, RPM, IIM or cspace";
-
-        /** SIGINT without a global: the signal is blocked in every thread (the solver's threads
-            inherit the mask) and a watcher thread takes it with sigtimedwait and raises the flag.
-            A second Ctrl-C exits at once, leaving no output file (they are written at the end).
-            While watching, the disposition is the default one: an inherited SIG_IGN (background
-            jobs of a shell) would discard the signal before sigtimedwait sees it. */
-        class InterruptWatcher
-        {
-        public:
-            InterruptWatcher()
-            {
-                sigemptyset(&signals_);
-                sigaddset(&signals_, SIGINT);
-                pthread_sigmask(SIG_BLOCK, &signals_, &previous_);
-                struct sigaction byDefault{};
-                byDefault.sa_handler = SIG_DFL;
-                sigaction(SIGINT, &byDefault, &previousAction_);
-                thread_ = std::thread([this] {
-                    const timespec wait{0, 100'000'000};
-                    while (!done_)
-                        if (sigtimedwait(&signals_, nullptr, &wait) == SIGINT)
-                        {
-                            if (interrupted_)
-                                std::_Exit(130);
-                            interrupted_ = true;
-                            std::cerr << "\ninterrupted: stopping and writing what was found (Ctrl-C again to quit)"
-                                      << std::endl;
-                        }
-                });
-            }
-            ~InterruptWatcher()
-            {
-                done_ = true;
-                thread_.join();
-                sigaction(SIGINT, &previousAction_, nullptr);
-                pthread_sigmask(SIG_SETMASK, &previous_, nullptr);
-            }
-            InterruptWatcher(const InterruptWatcher &) = delete;
-            InterruptWatcher &operator=(const InterruptWatcher &) = delete;
-
-            const std::atomic<bool> &flag() const
-            {
-                return interrupted_;
-            }
-
-        private:
-            sigset_t signals_{};
-            sigset_t previous_{};
-            struct sigaction previousAction_{};
-            std::atomic<bool> interrupted_{false};
-            std::atomic<bool> done_{false};
-            std::thread thread_;
-        };
 
         nlohmann::json optionalNumber(const std::optional<double> &v)
         {

@@ -1,12 +1,16 @@
 // End-to-end tests of `singularis plan` (book ch. 5).
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -208,4 +212,36 @@ TEST(DemoCli, SinusoidSingularitiesAndAPathAroundThemInOnePicture)
 
     EXPECT_EQ(runCli("demo --sigma 0 --out-dir " + dir + "/bad").status, 2);
     EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+}
+
+TEST(PlanCli, CtrlCStopsThePlannerAndStillWritesThePathFile)
+{
+    // RRTConnect never connects the two singularity-free components of three-rrr-disconnected;
+    // Ctrl-C once planning has started (the "time limit" line) ends it with status timeout.
+    const std::string out = scratch("interrupted.json"), err = scratch("interrupted.err");
+    const std::string model = singularis::test::modelPath("three-rrr-disconnected");
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0)
+    {
+        if (!std::freopen(err.c_str(), "w", stderr))
+            std::_Exit(126);
+        execl(SINGULARIS_CLI, SINGULARIS_CLI, "plan", model.c_str(), "--planner", "ompl:RRTConnect", "--time-limit", "120",
+              "--out", out.c_str(), static_cast<char *>(nullptr));
+        std::_Exit(127);
+    }
+    const auto started = std::chrono::steady_clock::now();
+    while (readText(err).find("time limit") == std::string::npos &&
+           std::chrono::steady_clock::now() - started < std::chrono::seconds(60))
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    kill(child, SIGINT);
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << readText(err);
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "timeout");
+    EXPECT_TRUE(j["interrupted"].get<bool>());
+    EXPECT_LT(j["time_s"].get<double>(), 60.0);
 }
