@@ -101,10 +101,16 @@ namespace singularis::planners
             if (planner.params().hasParam("range"))
                 planner.params().setParam("range", std::to_string(space->getRho_s()));
         }
-        for (const PlannerParameter &p : problem.parameters)
+        setPlannerParameters(planner, problem.parameters, problem.file.path);
+    }
+
+    void setPlannerParameters(ompl::base::Planner &planner, const std::vector<PlannerParameter> &parameters,
+                              const std::string &file)
+    {
+        for (const PlannerParameter &p : parameters)
         {
             if (!planner.params().hasParam(p.name))
-                throw mechanisms::InputError(problem.file.path, p.line, p.column,
+                throw mechanisms::InputError(file, p.line, p.column,
                                              "planner " + planner.getName() + " has no parameter '" + p.name + "'");
             bool accepted = false;
             try
@@ -116,7 +122,7 @@ namespace singularis::planners
                 accepted = false;  // a setter that validates its value (e.g. a negative radius)
             }
             if (!accepted)
-                throw mechanisms::InputError(problem.file.path, p.line, p.column,
+                throw mechanisms::InputError(file, p.line, p.column,
                                              "planner " + planner.getName() + " rejects '" + p.value + "' for '" + p.name + "'");
         }
     }

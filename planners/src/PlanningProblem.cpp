@@ -72,7 +72,7 @@ namespace singularis::planners
         return problem.file.formulation->fixingEquations(problem.fixed);
     }
 
-    PlanningProblem loadPlanningProblem(const std::string &path)
+    PlanningProblem loadPlanningProblem(const std::string &path, const QueryOverrides &overrides)
     {
         PlanningProblem p;
         p.file = mechanisms::loadMechanismFile(path);
@@ -92,6 +92,14 @@ namespace singularis::planners
         const YAML::Node goalNode = in.require(planning, "goal", "'planning'");
         p.start = coordinates(in, startNode, f, "start");
         p.goal = coordinates(in, goalNode, f, "goal");
+        for (const auto &[list, target] : {std::make_pair(&overrides.start, &p.start), std::make_pair(&overrides.goal, &p.goal)})
+            for (const CoordinateOverride &o : *list)
+            {
+                if (f.coordinateIndex(o.name) < 0)
+                    throw mechanisms::InputError(o.file, o.line, o.column,
+                                                 "'" + o.name + "' is not a named coordinate of " + path);
+                (*target)[o.name] = o.value;
+            }
         if (const YAML::Node n = planning["fixed"])
             p.fixed = coordinates(in, n, f, "fixed");
         const std::map<std::string, double> startSeed =

@@ -1,5 +1,7 @@
 #include "singularis/plugins/PluginRegistry.h"
 
+#include <tuple>
+
 #include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
@@ -55,6 +57,15 @@ namespace singularis::plugins
         addPlanner<og::BITstar>(registry, "BITstar", "OMPL batch informed trees");
         addPlanner<og::FMT>(registry, "FMT", "OMPL fast marching tree");
         addPlanner<og::STRIDE>(registry, "STRIDE", "OMPL STRIDE (GNAT-guided EST)");
+        // OMPL's constrained state spaces, by the names of the `space:` key and benchmark configs.
+        for (const auto &[name, type, description] :
+             {std::make_tuple("projected", planners::ConstrainedSpaceType::Projected, "OMPL ProjectedStateSpace"),
+              std::make_tuple("atlas", planners::ConstrainedSpaceType::Atlas, "OMPL AtlasStateSpace"),
+              std::make_tuple("tangent_bundle", planners::ConstrainedSpaceType::TangentBundle,
+                              "OMPL TangentBundleStateSpace")})
+            registry.spaces().add(
+                name, [type = type](const planners::PlanningProblem &p) { return planners::makePlanningContext(p, type); },
+                description);
         return registry;
     }
 }

@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+#include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 
 #include "singularis/plugins/PluginRegistry.h"
@@ -97,4 +100,20 @@ TEST(PluginRegistry, ReportsLibrariesThatAreNotPlugins)
         EXPECT_NE(std::string(e.what()).find("libbroken.so"), std::string::npos) << e.what();
     }
     std::filesystem::remove_all(dir);
+}
+
+TEST(PluginRegistry, StateSpaceKindsBuildTheirOmplSpaces)
+{
+    namespace ob = ompl::base;
+    const PluginRegistry registry = singularis::plugins::builtinPlugins();
+    EXPECT_EQ(registry.spaces().names(), (std::vector<std::string>{"atlas", "projected", "tangent_bundle"}));
+    const auto problem = singularis::planners::loadPlanningProblem(std::string(SINGULARIS_MODELS_DIR) + "/sinusoid-plan.yaml");
+    const auto atlas = registry.spaces().get("atlas")(problem);
+    const auto projected = registry.spaces().get("projected")(problem);
+    const auto tangent = registry.spaces().get("tangent_bundle")(problem);
+    EXPECT_TRUE(std::dynamic_pointer_cast<ob::AtlasStateSpace>(atlas.setup->getStateSpace()));
+    EXPECT_TRUE(std::dynamic_pointer_cast<ob::ProjectedStateSpace>(projected.setup->getStateSpace()));
+    EXPECT_TRUE(std::dynamic_pointer_cast<ob::TangentBundleStateSpace>(tangent.setup->getStateSpace()));
+    for (const auto *c : {&atlas, &projected, &tangent})
+        EXPECT_EQ(c->start.size(), 4);  // q1, q2, q3 and b
 }

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
@@ -46,4 +47,9 @@ namespace singularis::planners
         mechanisms::InputError at the entry when the planner has no such parameter or rejects
         its value. */
     void configurePlanner(ompl::base::Planner &planner, const PlanningProblem &problem, const PlanningContext &context);
+
+    /** Sets parameters on a planner by the names it declares. Throws mechanisms::InputError at
+        the parameter's line in `file` when the planner has no such parameter or rejects the value. */
+    void setPlannerParameters(ompl::base::Planner &planner, const std::vector<PlannerParameter> &parameters,
+                              const std::string &file);
 }

@@ -21,6 +21,24 @@ namespace singularis::planners
         int column = 0;
     };
 
+    /** A start or goal coordinate given outside the problem file (a benchmark config's
+        `start.NAME`), with where it was written. */
+    struct CoordinateOverride
+    {
+        std::string name;
+        double value = 0.0;
+        std::string file;
+        int line = 0;
+        int column = 0;
+    };
+
+    /** Start and goal coordinates that replace or add to the file's `start` and `goal`. */
+    struct QueryOverrides
+    {
+        std::vector<CoordinateOverride> start;
+        std::vector<CoordinateOverride> goal;
+    };
+
     /** A path-planning query on a mechanism: the `planning:` section of a mechanism file
         (docs/planning.md), with the start and goal configurations completed by Newton. */
     struct PlanningProblem
@@ -50,8 +68,10 @@ namespace singularis::planners
         start and goal: the given coordinates and `fixed` are held, the rest found by Newton
         (mechanisms::solveConfiguration) from `start_seed` / `goal_seed` or the file's seed.
         Throws mechanisms::InputError (file:line:column) for every bad value, unknown keys, a
-        start or goal that does not converge, or a start outside |b| ≤ b_max. */
-    PlanningProblem loadPlanningProblem(const std::string &path);
+        start or goal that does not converge, or a start outside |b| ≤ b_max. `overrides` replace
+        or add start and goal coordinates before the completion; an unknown name is an InputError
+        where the override was written. */
+    PlanningProblem loadPlanningProblem(const std::string &path, const QueryOverrides &overrides = {});
 
     /** The extra equations of `fixed` (Formulation::fixingEquations). */
     std::vector<solver::Expression> fixedEquations(const PlanningProblem &problem);

@@ -7,6 +7,7 @@
 
 #include <ompl/base/Planner.h>
 
+#include "singularis/planners/PlanningContext.h"
 #include "singularis/plugins/Registry.h"
 #include "singularis/solver/BranchAndPrune.h"
 
@@ -22,6 +23,9 @@ namespace singularis::plugins
 
     /** An OMPL planner on a given space information. */
     using PlannerFactory = std::function<ompl::base::PlannerPtr(const ompl::base::SpaceInformationPtr &)>;
+
+    /** A kind of constrained state space: the OMPL objects of a planning problem on it. */
+    using SpaceFactory = std::function<planners::PlanningContext(const planners::PlanningProblem &)>;
 
     /** All the named, loadable parts of Singularis, one registry per kind. There is no global
         instance: builtinPlugins() makes one with the parts compiled in, and loadPlugins() adds
@@ -52,6 +56,15 @@ namespace singularis::plugins
             return planners_;
         }
 
+        Registry<SpaceFactory> &spaces()
+        {
+            return spaces_;
+        }
+        const Registry<SpaceFactory> &spaces() const
+        {
+            return spaces_;
+        }
+
         /** Loads every shared library (`*.so`) of a directory and calls its registration
             function, exported with SINGULARIS_PLUGIN (Plugin.h). The libraries stay loaded as
             long as the registry lives, since the parts they created use their code. Throws
@@ -66,8 +79,11 @@ namespace singularis::plugins
         std::vector<std::unique_ptr<boost::dll::shared_library>> libraries_;
         Registry<SolverFactory> solvers_{"solver"};
         Registry<PlannerFactory> planners_{"planner"};
+        Registry<SpaceFactory> spaces_{"state space"};
     };
 
-    /** A registry holding the built-in plugins (the `branch_and_prune` solver, ...). */
+    /** A registry holding the built-in plugins (the `branch_and_prune` solver, our atlas planners,
+        OMPL's geometric planners by their OMPL names, the `atlas`, `projected` and `tangent_bundle`
+        state spaces). */
     PluginRegistry builtinPlugins();
 }
