@@ -39,6 +39,7 @@ add_subdirectory(mechanisms)
 add_subdirectory(state_spaces)
 add_subdirectory(planners)
 add_subdirectory(plugins)
+add_subdirectory(benchmarking)
 add_subdirectory(apps)
 
 if(SINGULARIS_BUILD_BENCHMARKS)

@@ -16,6 +16,8 @@ namespace
         "  solve-config FILE.yaml --inputs n=v,...  [--seed n=v,...]  solve the position analysis (JSON)\n"
         "  plan PROBLEM.yaml --out PATH.json [--planner P] [--time-limit T] [--seed S] [--svg F]  singularity-free path\n"
         "  singularities FILE.yaml --set SET --sigma S --out BOXES.json [...]  box approximation of a singularity set\n"
+        "  benchmark CONFIG.cfg|CONFIG.yaml [--plugin-dir DIR] [--run-count N] [--time-limit T]  planners through OMPL's Benchmark (.log)\n"
+        "  competition PROBLEM_DIR --planners P[@SPACE],... --out DIR [...]  problems x planners, resumable\n"
         "  demo [--problem PROBLEM.yaml] [--out-dir DIR]  a singularity set, a path around it, an SVG of both\n";
 }
 
@@ -28,6 +30,8 @@ int main(int argc, char **argv)
         {"plan", &planCommand},
         {"singularities", &singularitiesCommand},
         {"demo", &demoCommand},
+        {"benchmark", &benchmarkCommand},
+        {"competition", &competitionCommand},
     };
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
     {

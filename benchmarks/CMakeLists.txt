@@ -6,7 +6,7 @@ add_executable(bench_singularities singularities/SingularitiesBenchmark.cpp)
 target_link_libraries(bench_singularities PRIVATE singularis_mechanisms)
 target_compile_definitions(bench_singularities PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models")
 add_executable(bench_planning planning/PlanningBenchmark.cpp)
-target_link_libraries(bench_planning PRIVATE singularis_plugins singularis_planners Boost::program_options)
+target_link_libraries(bench_planning PRIVATE singularis_benchmarking Boost::program_options)
 target_compile_definitions(bench_planning PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models"
                                                   SINGULARIS_PLANNING_BENCHMARKS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/planning")
 

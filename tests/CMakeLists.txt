@@ -33,3 +33,5 @@ set_target_properties(singularis_example_plugin PROPERTIES
 singularis_test(test_plugins plugins/PluginRegistryTest.cpp LIBS singularis_plugins)
 target_compile_definitions(test_plugins PRIVATE SINGULARIS_EXAMPLE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/example_plugins")
 add_dependencies(test_plugins singularis_example_plugin)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/benchmarking.cmake OPTIONAL)

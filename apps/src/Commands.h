@@ -23,6 +23,14 @@ namespace singularis::apps
     /** `singularis singularities FILE.yaml --set SET --sigma S --out boxes.json [...]` (SingularitiesCommand.cpp). */
     int singularitiesCommand(const std::vector<std::string> &args);
 
+    /** `singularis benchmark CONFIG [...]`: an OMPL.app-style (.cfg) or YAML benchmark config through
+        ompl::tools::Benchmark, one .log per state space (BenchmarkCommand.cpp). */
+    int benchmarkCommand(const std::vector<std::string> &args);
+
+    /** `singularis competition DIR --planners P,... --out DIR [...]`: every problem file of a folder ×
+        planners, one .log per (problem, planner), skipped when it exists (BenchmarkCommand.cpp). */
+    int competitionCommand(const std::vector<std::string> &args);
+
     /** `singularis demo [--problem PROBLEM.yaml] [...]`: the watched singularity set of a planning
         problem (bundled: the sinusoid of Sect. 5.4), a path around it, and an SVG of both (DemoCommand.cpp). */
     int demoCommand(const std::vector<std::string> &args);

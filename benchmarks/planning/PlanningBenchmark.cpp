@@ -9,15 +9,14 @@
 #include <map>
 #include <sstream>
 
-#include <ctime>
-
 #include <boost/program_options.hpp>
-#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
 
+#include "singularis/benchmarking/Experiment.h"
+#include "singularis/benchmarking/Summary.h"
 #include "singularis/mechanisms/InputError.h"
 #include "singularis/planners/AtlasAStar.h"
 #include "singularis/planners/PlanningContext.h"
@@ -50,22 +49,6 @@ namespace
         return name;  // a path given on the command line
     }
 
-    /** CPU seconds of this process: the machine may be shared, wall time alone misleads. */
-    double processSeconds()
-    {
-        timespec t{};
-        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-        return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-    }
-
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::nan("");
-        std::sort(v.begin(), v.end());
-        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    }
-
     /** `atlas_astar` or `NAME@space` (an OMPL planner on atlas, projected or tangent_bundle). */
     struct PlannerChoice
     {
@@ -87,84 +70,24 @@ namespace
                     const plugins::PluginRegistry &registry, const ompl::tools::Benchmark::Request &request,
                     const std::string &logDir)
     {
-        const planners::PlanningProblem problem = planners::loadPlanningProblem(problemPath(name));
+        const auto problem = std::make_shared<const planners::PlanningProblem>(planners::loadPlanningProblem(problemPath(name)));
         std::map<std::string, std::vector<std::string>> bySpace;
         for (const auto &c : choices)
             bySpace[c.space].push_back(c.name);
         for (const auto &[space, names] : bySpace)
         {
-            planners::PlanningContext context = planners::makePlanningContext(problem, planners::parseSpaceType(space));
-            ompl::tools::Benchmark benchmark(*context.setup, name + "@" + space);
-            benchmark.addExperimentParameter("b_max", "REAL", std::to_string(problem.bMax));
-            benchmark.addExperimentParameter("r", "REAL", std::to_string(problem.radius));
+            benchmarking::Experiment experiment = benchmarking::makeExperiment(name + "@" + space, problem, space, registry);
             for (const auto &plannerName : names)
-            {
-                auto planner = registry.planners().get(plannerName)(context.setup->getSpaceInformation());
-                planners::configurePlanner(*planner, problem, context);
-                benchmark.addPlanner(planner);
-            }
-            auto *atlasSpace = dynamic_cast<ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get());
-            double cpuStart = 0.0;
-            benchmark.setPreRunEvent([atlasSpace, &cpuStart](const ompl::base::PlannerPtr &) {
-                if (atlasSpace)
-                    atlasSpace->clear();  // keeps the anchors at start and goal
-                cpuStart = processSeconds();
-            });
-            benchmark.setPostRunEvent([&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run) {
-                run["cpu time REAL"] = std::to_string(processSeconds() - cpuStart);
-                std::size_t charts = atlasSpace ? atlasSpace->getChartCount() : 0;
-                bool noPath = false;
-                if (const auto *atlas = dynamic_cast<const planners::AtlasPlanner *>(planner.get()))
-                {
-                    charts = atlas->atlas() ? atlas->atlas()->chartCount() : 0;
-                    noPath = atlas->noPathProved();
-                }
-                run["charts INTEGER"] = std::to_string(charts);
-                run["no path BOOLEAN"] = noPath ? "1" : "0";
-                const auto pdef = planner->getProblemDefinition();
-                if (pdef->hasExactSolution())
-                {
-                    // OMPL's raw paths are sparse: measure the dense geodesic (ours is dense already).
-                    ompl::geometric::PathGeometric path(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
-                    path.interpolate();
-                    run["dense length REAL"] = std::to_string(path.length());
-                }
-            });
-            // Benchmark prints the space's sanity checks, whose Jacobian test compares with OMPL's
-            // numerical Jacobian to the projection tolerance (1e-10 here) and always "fails":
-            // keep the log quiet while it runs (our Jacobian is tested against central differences).
-            const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-            benchmark.benchmark(request);
-            ompl::msg::setLogLevel(level);
-            if (!logDir.empty())
-                benchmark.saveResultsToFile((logDir + "/" + name + "@" + space + ".log").c_str());
-
-            for (const auto &p : benchmark.getRecordedExperimentData().planners)
-            {
-                std::vector<double> time, cpu, charts, length;
-                int solved = 0, noPath = 0;
-                for (const auto &run : p.runs)
-                {
-                    const bool ok = run.count("solved BOOLEAN") && run.at("solved BOOLEAN") == "1" &&
-                                    run.count("status ENUM") &&
-                                    run.at("status ENUM") == std::to_string(ompl::base::PlannerStatus::EXACT_SOLUTION);
-                    solved += ok;
-                    noPath += run.count("no path BOOLEAN") && run.at("no path BOOLEAN") == "1";
-                    time.push_back(std::stod(run.at("time REAL")));
-                    cpu.push_back(std::stod(run.at("cpu time REAL")));
-                    charts.push_back(std::stod(run.at("charts INTEGER")));
-                    if (ok && run.count("dense length REAL"))
-                        length.push_back(std::stod(run.at("dense length REAL")));
-                }
-                std::cout << std::left << std::setw(24) << name << std::setw(34) << (p.name + "@" + space) << std::right
-                          << std::setw(5) << solved << "/" << std::setw(3) << p.runs.size() << std::setw(6) << noPath
-                          << std::fixed << std::setprecision(4) << std::setw(11) << median(time) << std::setw(10)
-                          << median(cpu) << std::setw(9)
-                          << std::setprecision(0) << median(charts) << std::setprecision(3) << std::setw(10)
-                          << median(length) << "\n"
+                benchmarking::addPlanner(experiment, registry, plannerName);
+            const benchmarking::ExperimentResult result = benchmarking::runExperiment(
+                experiment, request, logDir.empty() ? "" : logDir + "/" + experiment.name + ".log");
+            for (const auto &s : benchmarking::summarize(result.data))
+                std::cout << std::left << std::setw(24) << name << std::setw(34) << (s.planner + "@" + space) << std::right
+                          << std::setw(5) << s.solved << "/" << std::setw(3) << s.runs << std::setw(6) << s.noPathProved
+                          << std::setw(6) << s.verified << std::fixed << std::setprecision(4) << std::setw(11)
+                          << s.medianTime << std::setw(10) << s.medianCpu << std::setw(9) << std::setprecision(0)
+                          << s.medianCharts << std::setprecision(3) << std::setw(10) << s.medianLength << "\n"
                           << std::flush;
-            }
         }
     }
 
@@ -177,11 +100,11 @@ namespace
         planners::configurePlanner(*planner, problem, context);
         planner->setFullAtlas(true);
         context.setup->setPlanner(planner);
-        const double cpu = processSeconds();
+        const double cpu = benchmarking::processSeconds();
         const auto status = context.setup->solve(timeLimit);
         std::cout << std::left << std::setw(24) << name << "full atlas: " << ompl::base::PlannerStatus(status).asString()
                   << ", " << planner->atlas()->chartCount() << " charts in " << std::setprecision(3)
-                  << context.setup->getLastPlanComputationTime() << " s (cpu " << processSeconds() - cpu << " s)";
+                  << context.setup->getLastPlanComputationTime() << " s (cpu " << benchmarking::processSeconds() - cpu << " s)";
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
             // Re-query: the same start and goal, answered by a graph search on the chart graph.
@@ -236,7 +159,7 @@ int main(int argc, char **argv)
     ompl::tools::Benchmark::Request request(vm["time-limit"].as<double>(), 4096.0, vm["runs"].as<unsigned>(), 0.05,
                                             false, false, false);
     std::cout << std::left << std::setw(24) << "problem" << std::setw(34) << "planner@space" << std::right << std::setw(9)
-              << "solved" << std::setw(6) << "none" << std::setw(11) << "median s" << std::setw(10) << "cpu s" << std::setw(9) << "charts"
+              << "solved" << std::setw(6) << "none" << std::setw(6) << "ok" << std::setw(11) << "median s" << std::setw(10) << "cpu s" << std::setw(9) << "charts"
               << std::setw(10) << "length" << "\n";
     try
     {

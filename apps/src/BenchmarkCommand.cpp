@@ -1,0 +1,292 @@
+// `singularis benchmark CONFIG` and `singularis competition DIR`: planners × problems through
+// ompl::tools::Benchmark, .log files for ompl_benchmark_statistics and Planner Arena.
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "Commands.h"
+#include "OutputFile.h"
+#include "singularis/benchmarking/BenchmarkConfig.h"
+#include "singularis/benchmarking/Experiment.h"
+#include "singularis/benchmarking/Summary.h"
+#include "singularis/mechanisms/YamlReader.h"
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace singularis::apps
+{
+    namespace
+    {
+        using benchmarking::Experiment;
+
+        /** The built-in plugins, those of SINGULARIS_PLUGIN_PATH, then those of each --plugin-dir. */
+        plugins::PluginRegistry pluginRegistry(const std::vector<std::string> &directories)
+        {
+            plugins::PluginRegistry registry = plugins::builtinPlugins();
+            try
+            {
+                if (const char *path = std::getenv("SINGULARIS_PLUGIN_PATH"))
+                    registry.loadPluginPath(path);
+                for (const auto &d : directories)
+                    registry.loadPlugins(d);
+            }
+            catch (const std::exception &e)
+            {
+                throw UsageError{e.what()};
+            }
+            return registry;
+        }
+
+        po::variables_map parse(const std::vector<std::string> &args, const po::options_description &options,
+                                const char *positional, const std::string &usage)
+        {
+            po::positional_options_description p;
+            p.add(positional, 1);
+            po::variables_map vm;
+            try
+            {
+                po::store(po::command_line_parser(args).options(options).positional(p).run(), vm);
+                po::notify(vm);
+            }
+            catch (const po::error &e)
+            {
+                throw UsageError{std::string(e.what()) + "\n" + usage};
+            }
+            return vm;
+        }
+
+        /** Fails before any run when the folder of `path` does not exist. */
+        void checkWritable(const std::string &path)
+        {
+            const fs::path parent = fs::path(path).parent_path();
+            if (!parent.empty() && !fs::is_directory(parent))
+                throw UsageError{"cannot write '" + path + "': no folder '" + parent.string() + "'"};
+        }
+
+        benchmarking::RunObserver progress(unsigned runCount, bool quiet)
+        {
+            if (quiet)
+                return {};
+            return [runCount](const std::string &experiment, const std::string &planner, unsigned run,
+                              const ompl::tools::Benchmark::RunProperties &p) {
+                auto property = [&p](const std::string &key) {
+                    const auto it = p.find(key);
+                    return it == p.end() ? std::string("?") : it->second;
+                };
+                const bool solved = property("status ENUM") == std::to_string(ompl::base::PlannerStatus::EXACT_SOLUTION);
+                std::cerr << "benchmark: " << experiment << " " << planner << " run " << run + 1 << "/" << runCount << ": "
+                          << (solved ? "solved" : "not solved") << " in " << property("time REAL") << " s"
+                          << (solved ? (property("path_verified BOOLEAN") == "1" ? ", path verified" : ", path NOT verified") : "")
+                          << "\n";
+            };
+        }
+
+        void printSummary(const std::string &experiment, const ompl::tools::Benchmark::CompleteExperiment &data)
+        {
+            for (const auto &s : benchmarking::summarize(data))
+                std::cout << std::left << std::setw(34) << experiment << std::setw(30) << s.planner << std::right
+                          << std::setw(4) << s.solved << "/" << std::setw(3) << s.runs << std::setw(9) << s.verified
+                          << std::setw(7) << s.noPathProved << std::fixed << std::setprecision(4) << std::setw(11)
+                          << s.medianTime << std::setw(10) << s.medianLength << std::defaultfloat << std::setprecision(4)
+                          << std::setw(12) << s.minClearance << "\n"
+                          << std::flush;
+        }
+
+        void printHeader()
+        {
+            std::cout << std::left << std::setw(34) << "experiment" << std::setw(30) << "planner" << std::right
+                      << std::setw(8) << "solved" << std::setw(9) << "verified" << std::setw(7) << "none" << std::setw(11)
+                      << "median s" << std::setw(10) << "length" << std::setw(12) << "min|detLy|" << "\n";
+        }
+
+        /** OUTPUT, or OUTPUT with -SPACE before its extension when a config has several spaces. */
+        std::string logPath(const std::string &output, const Experiment &e, std::size_t experiments)
+        {
+            if (experiments == 1)
+                return output;
+            const fs::path p(output);
+            return (p.parent_path() / (p.stem().string() + "-" + e.space + (p.has_extension() ? p.extension().string() : ".log")))
+                .string();
+        }
+
+        /** Writes the states of solved runs, one per line (OMPL's printAsMatrix layout). */
+        void savePaths(const benchmarking::ExperimentResult &result, benchmarking::SavePaths which, const std::string &log,
+                       const std::string &experiment)
+        {
+            if (which == benchmarking::SavePaths::None || result.paths.empty())
+                return;
+            const fs::path folder = fs::path(log).replace_extension(".paths");
+            fs::create_directories(folder);
+            for (const auto &path : result.paths)
+            {
+                if (which == benchmarking::SavePaths::Shortest)
+                {
+                    bool shortest = true;
+                    for (const auto &other : result.paths)
+                        shortest = shortest && !(other.planner == path.planner && other.length < path.length);
+                    if (!shortest)
+                        continue;
+                }
+                std::ostringstream text;
+                text << std::setprecision(17);
+                for (const auto &x : path.states)
+                {
+                    for (Eigen::Index i = 0; i < x.size(); ++i)
+                        text << (i ? " " : "") << x[i];
+                    text << "\n";
+                }
+                writeAtomically((folder / (experiment + "-" + path.planner + "-" + std::to_string(path.run) + ".txt")).string(),
+                                text.str());
+            }
+        }
+    }
+
+    int benchmarkCommand(const std::vector<std::string> &args)
+    {
+        const std::string usage = "usage: singularis benchmark CONFIG.cfg|CONFIG.yaml [--plugin-dir DIR]... "
+                                  "[--run-count N] [--time-limit T] [--output LOG] [--quiet]";
+        po::options_description options("singularis benchmark");
+        options.add_options()("config", po::value<std::string>()->required(), "benchmark config")(
+            "plugin-dir", po::value<std::vector<std::string>>()->default_value({}, ""), "folder of plugins (*.so)")(
+            "run-count", po::value<unsigned>(), "runs per planner (overrides the config)")(
+            "time-limit", po::value<double>(), "seconds per run (overrides the config)")(
+            "output", po::value<std::string>(), "log file (overrides the config)")("quiet", "no progress");
+        const po::variables_map vm = parse(args, options, "config", usage);
+        const plugins::PluginRegistry registry = pluginRegistry(vm["plugin-dir"].as<std::vector<std::string>>());
+        benchmarking::BenchmarkConfig config = benchmarking::loadBenchmarkConfig(vm["config"].as<std::string>(), registry);
+        if (vm.count("run-count"))
+            config.runCount = vm["run-count"].as<unsigned>();
+        if (vm.count("time-limit"))
+            config.timeLimit = vm["time-limit"].as<double>();
+        if (vm.count("output"))
+            config.output = vm["output"].as<std::string>();
+        if (config.runCount == 0 || !(config.timeLimit > 0.0))
+            throw UsageError{"--run-count and --time-limit must be positive\n" + usage};
+
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        ompl::RNG::setSeed(config.seed);  // before any planner draws a number
+        std::vector<Experiment> experiments = benchmarking::makeExperiments(config, registry);
+        for (const auto &e : experiments)
+            checkWritable(logPath(config.output, e, experiments.size()));
+
+        const ompl::tools::Benchmark::Request request(config.timeLimit, config.memLimit, config.runCount, 0.05, false,
+                                                      false, config.simplify);
+        printHeader();
+        for (Experiment &e : experiments)
+        {
+            const std::string log = logPath(config.output, e, experiments.size());
+            if (!vm.count("quiet"))
+                std::cerr << "benchmark: " << e.name << ", " << e.planners.size() << " planners x " << config.runCount
+                          << " runs, " << config.timeLimit << " s each -> " << log << "\n";
+            benchmarking::ExperimentResult result;
+            try
+            {
+                result = benchmarking::runExperiment(e, request, log, progress(config.runCount, vm.count("quiet")));
+            }
+            catch (const std::runtime_error &error)
+            {
+                throw UsageError{error.what()};
+            }
+            savePaths(result, config.savePaths, log, e.name);
+            printSummary(e.name, result.data);
+        }
+        return 0;
+    }
+
+    int competitionCommand(const std::vector<std::string> &args)
+    {
+        const std::string usage = "usage: singularis competition PROBLEM_DIR --planners P[@SPACE],... --out DIR "
+                                  "[--run-count N] [--time-limit T] [--seed S] [--plugin-dir DIR]... [--quiet]";
+        po::options_description options("singularis competition");
+        options.add_options()("problems", po::value<std::string>()->required(), "folder of YAML problem files")(
+            "planners", po::value<std::string>()->required(), "planners, NAME or NAME@SPACE")(
+            "out", po::value<std::string>()->required(), "folder of the logs")(
+            "run-count", po::value<unsigned>()->default_value(5), "runs per planner")(
+            "time-limit", po::value<double>()->default_value(10.0), "seconds per run")(
+            "seed", po::value<unsigned>()->default_value(1), "OMPL's random seed")(
+            "plugin-dir", po::value<std::vector<std::string>>()->default_value({}, ""), "folder of plugins (*.so)")(
+            "quiet", "no progress");
+        const po::variables_map vm = parse(args, options, "problems", usage);
+        const unsigned runCount = vm["run-count"].as<unsigned>();
+        const double timeLimit = vm["time-limit"].as<double>();
+        if (runCount == 0 || !(timeLimit > 0.0))
+            throw UsageError{"--run-count and --time-limit must be positive\n" + usage};
+        const plugins::PluginRegistry registry = pluginRegistry(vm["plugin-dir"].as<std::vector<std::string>>());
+        const fs::path folder = vm["problems"].as<std::string>(), out = vm["out"].as<std::string>();
+        if (!fs::is_directory(folder))
+            throw UsageError{"no problem folder '" + folder.string() + "'\n" + usage};
+        std::vector<fs::path> files;
+        for (const auto &entry : fs::directory_iterator(folder))
+            if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+                files.push_back(entry.path());
+        std::sort(files.begin(), files.end());
+        if (files.empty())
+            throw UsageError{"no .yaml problem file in '" + folder.string() + "'"};
+
+        // (planner, space) pairs; everything is checked before the first run.
+        std::vector<std::pair<std::string, std::string>> entrants;
+        std::stringstream list(vm["planners"].as<std::string>());
+        for (std::string item; std::getline(list, item, ',');)
+        {
+            const auto at = item.find('@');
+            const std::string name = item.substr(0, at);
+            const std::string space = at == std::string::npos ? "" : item.substr(at + 1);
+            if (!registry.planners().has(name))
+                throw UsageError{"unknown planner '" + name + "' (known: " + mechanisms::joinNames(registry.planners().names()) + ")"};
+            if (!space.empty() && !registry.spaces().has(space))
+                throw UsageError{"unknown state space '" + space + "' (known: " + mechanisms::joinNames(registry.spaces().names()) + ")"};
+            entrants.emplace_back(name, benchmarking::ownsItsAtlas(name) ? "projected" : space);
+        }
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        ompl::RNG::setSeed(vm["seed"].as<unsigned>());
+        struct Entry
+        {
+            Experiment experiment;
+            std::string log;
+        };
+        std::vector<Entry> pending;
+        for (const auto &file : files)
+        {
+            const auto problem = std::make_shared<const planners::PlanningProblem>(planners::loadPlanningProblem(file.string()));
+            for (const auto &[name, requested] : entrants)
+            {
+                const std::string space = requested.empty() ? problem->space : requested;
+                const std::string experiment = file.stem().string() + "@" + space;
+                const std::string log = (out / (experiment + "@" + name + ".log")).string();
+                if (fs::exists(log))
+                {
+                    if (!vm.count("quiet"))
+                        std::cerr << "competition: " << log << " exists, skipped\n";
+                    continue;
+                }
+                Entry entry{benchmarking::makeExperiment(experiment, problem, space, registry), log};
+                benchmarking::addPlanner(entry.experiment, registry, name);
+                pending.push_back(std::move(entry));
+            }
+        }
+        fs::create_directories(out);
+        const ompl::tools::Benchmark::Request request(timeLimit, 4096.0, runCount, 0.05, false, false, true);
+        printHeader();
+        for (Entry &entry : pending)
+        {
+            benchmarking::ExperimentResult result;
+            try
+            {
+                result = benchmarking::runExperiment(entry.experiment, request, entry.log, progress(runCount, vm.count("quiet")));
+            }
+            catch (const std::runtime_error &error)
+            {
+                throw UsageError{error.what()};
+            }
+            printSummary(entry.experiment.name, result.data);
+        }
+        return 0;
+    }
+}

@@ -1,0 +1,132 @@
+// End-to-end: `singularis benchmark` on the sinusoid (Sect. 5.4), the log converted by OMPL's
+// statistics script (Debian ompl-demos) and the SQLite db read back with python3's sqlite3.
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "CliRunner.h"
+
+using singularis::test::readText;
+using singularis::test::runCli;
+
+namespace fs = std::filesystem;
+
+namespace
+{
+    /** A fresh folder for one test. */
+    std::string folder(const std::string &name)
+    {
+        const std::string path = testing::TempDir() + "/singularis_bench_" + name + "_" + std::to_string(getpid());
+        fs::remove_all(path);
+        fs::create_directories(path);
+        return path;
+    }
+
+    std::string shell(const std::string &command)
+    {
+        std::string out;
+        FILE *pipe = popen(command.c_str(), "r");
+        if (!pipe)
+            return out;
+        char buffer[4096];
+        while (std::fgets(buffer, sizeof buffer, pipe))
+            out += buffer;
+        pclose(pipe);
+        return out;
+    }
+
+    /** The answer of one SQL query, one row a line, columns separated by '|'. */
+    std::string sql(const std::string &db, const std::string &query)
+    {
+        return shell("python3 -c \"import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); "
+                     "[print('|'.join(map(str,r))) for r in c.execute(sys.argv[2])]\" '" + db + "' \"" + query + "\"");
+    }
+
+    const std::string kWorld = std::string(SINGULARIS_MODELS_DIR) + "/sinusoid-plan.yaml";
+}
+
+TEST(BenchmarkCli, SinusoidLogBecomesAPlannerArenaDbWithTheExtraProperties)
+{
+    const std::string dir = folder("db");
+    std::ofstream(dir + "/sine.cfg") << "[problem]\nname = sine\nworld = " << kWorld
+                                     << "\nstatespace = atlas\n[benchmark]\ntime_limit = 1\nrun_count = 2\noutput = "
+                                     << dir << "/sine.log\n[planner]\natlas_astar=\natlas_gbf=\nrrtconnect=\n"
+                                        "example_trrt=\nexample_trrt.name=plugin_trrt\n";
+    const auto run = runCli("benchmark " + dir + "/sine.cfg --plugin-dir " + SINGULARIS_EXAMPLE_PLUGIN_DIR);
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_NE(run.err.find("benchmark: sine@projected geometric_AtlasAStar run 2/2: solved"), std::string::npos) << run.err;
+    ASSERT_TRUE(fs::exists(dir + "/sine-projected.log"));
+    ASSERT_TRUE(fs::exists(dir + "/sine-atlas.log"));
+
+    const std::string db = dir + "/sine.db";
+    shell("ompl_benchmark_statistics " + dir + "/sine-projected.log " + dir + "/sine-atlas.log -d " + db + " 2>&1");
+    ASSERT_TRUE(fs::exists(db));
+    // Planner Arena's schema.
+    EXPECT_EQ(sql(db, "SELECT name FROM sqlite_master WHERE type='table' AND name NOT LIKE 'sqlite_%' ORDER BY name"),
+              "enums\nexperiments\nplannerConfigs\nprogress\nruns\n");
+    EXPECT_EQ(sql(db, "SELECT name, runcount FROM experiments ORDER BY name"), "sine@atlas|2\nsine@projected|2\n");
+    EXPECT_EQ(sql(db, "SELECT e.name, p.name, COUNT(*) FROM runs r JOIN experiments e ON r.experimentid = e.id "
+                      "JOIN plannerConfigs p ON r.plannerid = p.id GROUP BY e.name, p.name ORDER BY e.name, p.name"),
+              "sine@atlas|geometric_RRTConnect|2\nsine@atlas|geometric_plugin_trrt|2\n"
+              "sine@projected|geometric_AtlasAStar|2\nsine@projected|geometric_AtlasGBF|2\n");
+    // The extra properties are columns; our planners solve every run with a verified path that
+    // keeps |det L_y| >= 1/b_max = 1/12, and F = 0 to Newton's tolerance.
+    EXPECT_EQ(sql(db, "SELECT p.name, SUM(solved), SUM(path_verified), SUM(no_path_proved), MIN(charts) > 10, "
+                      "MIN(min_abs_det_Ly) >= 1.0/12, MAX(residual_max) < 1e-8 FROM runs r JOIN plannerConfigs p "
+                      "ON r.plannerid = p.id WHERE p.name LIKE '%Atlas%' GROUP BY p.name ORDER BY p.name"),
+              "geometric_AtlasAStar|2|2|0|1|1|1\ngeometric_AtlasGBF|2|2|0|1|1|1\n");
+    // The property is 0 for runs without an exact solution.
+    EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM runs WHERE status <> 6 AND path_verified = 1"), "0\n");
+}
+
+TEST(BenchmarkCli, YamlTwinRunsAndBadConfigsFailBeforeAnyRunWithoutOutput)
+{
+    const std::string dir = folder("yaml");
+    std::ofstream(dir + "/sine.yaml") << "problem: {world: " << kWorld << "}\nbenchmark: {time_limit: 1, run_count: 1, output: "
+                                      << dir << "/twin.log}\nplanner: [atlas_astar]\n";
+    const auto twin = runCli("benchmark " + dir + "/sine.yaml --quiet");
+    ASSERT_EQ(twin.status, 0) << twin.err;
+    EXPECT_TRUE(twin.err.empty()) << twin.err;
+    EXPECT_NE(readText(dir + "/twin.log").find("1 runs per planner"), std::string::npos);
+
+    std::ofstream(dir + "/bad.cfg") << "[problem]\nworld = " << kWorld << "\n[benchmark]\noutput = " << dir
+                                    << "/bad.log\n[planner]\natlas_astar=\nrrtconnect=\nrrtconnect.rnage = 2\n";
+    const auto bad = runCli("benchmark " + dir + "/bad.cfg");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_EQ(bad.err, dir + "/bad.cfg:8:1: planner RRTConnect has no parameter 'rnage'\n");
+    EXPECT_FALSE(fs::exists(dir + "/bad.log"));
+    for (const auto &entry : fs::directory_iterator(dir))
+        EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos) << entry.path();
+
+    const auto missing = runCli("benchmark " + dir + "/none.cfg");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_EQ(missing.err, dir + "/none.cfg: cannot read the file\n");
+}
+
+TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
+{
+    const std::string dir = folder("competition");
+    fs::create_directories(dir + "/problems");
+    fs::copy_file(kWorld, dir + "/problems/sinusoid-plan.yaml");
+    const std::string command = "competition " + dir + "/problems --planners atlas_astar,RRTConnect@atlas --run-count 1 "
+                                "--time-limit 1 --out " + dir + "/out";
+    const auto first = runCli(command);
+    ASSERT_EQ(first.status, 0) << first.err;
+    const std::string a = dir + "/out/sinusoid-plan@projected@atlas_astar.log";
+    const std::string b = dir + "/out/sinusoid-plan@atlas@RRTConnect.log";
+    ASSERT_TRUE(fs::exists(a));
+    ASSERT_TRUE(fs::exists(b));
+    // An interrupted competition: one log is missing; resuming redoes only that one.
+    const std::string kept = readText(a);
+    fs::remove(b);
+    const auto second = runCli(command);
+    ASSERT_EQ(second.status, 0) << second.err;
+    EXPECT_NE(second.err.find(a + " exists, skipped"), std::string::npos) << second.err;
+    EXPECT_EQ(readText(a), kept);
+    EXPECT_TRUE(fs::exists(b));
+    EXPECT_EQ(second.out.find("AtlasAStar"), std::string::npos) << second.out;
+    EXPECT_NE(second.out.find("RRTConnect"), std::string::npos) << second.out;
+}

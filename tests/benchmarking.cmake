@@ -1,0 +1,9 @@
+# Benchmarks (issue 6): configs, path verification, the `benchmark` and `competition` commands.
+singularis_test(test_benchmarking
+  benchmarking/IniFileTest.cpp
+  benchmarking/BenchmarkConfigTest.cpp
+  benchmarking/PathVerificationTest.cpp
+  LIBS singularis_benchmarking)
+singularis_test(test_benchmark_cli apps/BenchmarkCliTest.cpp)
+target_compile_definitions(test_benchmark_cli PRIVATE SINGULARIS_EXAMPLE_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/example_plugins")
+add_dependencies(test_benchmark_cli singularis singularis_example_plugin)
