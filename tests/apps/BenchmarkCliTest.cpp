@@ -130,3 +130,28 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     EXPECT_EQ(second.out.find("AtlasAStar"), std::string::npos) << second.out;
     EXPECT_NE(second.out.find("RRTConnect"), std::string::npos) << second.out;
 }
+
+TEST(BenchmarkCli, BundledSinusoidConfigAndTwinGiveLogsTheReportTurnsIntoATable)
+{
+    const std::string dir = folder("bundled");
+    for (const std::string twin : {"cfg", "yaml"})
+    {
+        const auto run = runCli("benchmark " + std::string(SINGULARIS_CONFIGS_DIR) + "/sinusoid." + twin +
+                                " --run-count 1 --time-limit 1 --quiet --output " + dir + "/" + twin + ".log");
+        ASSERT_EQ(run.status, 0) << run.err;
+    }
+    const std::string logs = dir + "/cfg-atlas.log " + dir + "/cfg-projected.log " + dir + "/yaml-atlas.log " + dir +
+                             "/yaml-projected.log";
+    shell(std::string(SINGULARIS_REPORT_SCRIPT) + " " + logs + " --db " + dir + "/all.db --markdown " + dir +
+          "/table.md --plots " + dir + "/plots --rank 2>&1");
+    EXPECT_EQ(sql(dir + "/all.db", "SELECT name, COUNT(*) FROM experiments GROUP BY name ORDER BY name"),
+              "sinusoid@atlas|2\nsinusoid@projected|2\n");
+    EXPECT_EQ(sql(dir + "/all.db", "SELECT COUNT(*), SUM(p.name LIKE '%Atlas%' AND path_verified = 1) FROM runs r "
+                                   "JOIN plannerConfigs p ON r.plannerid = p.id"),
+              "24|4\n");  // 12 planner instances x 2 configs; our planners' 4 runs verified
+    const std::string table = readText(dir + "/table.md");
+    EXPECT_NE(table.find("| sinusoid@projected | AtlasAStar | 2/2 (100 %) | 2/2 |"), std::string::npos) << table;
+    EXPECT_NE(table.find("| rank | planner@space |"), std::string::npos) << table;
+    EXPECT_TRUE(fs::exists(dir + "/plots/sinusoid-atlas.png"));
+    EXPECT_TRUE(fs::exists(dir + "/plots/sinusoid-projected.png"));
+}

@@ -1,3 +1,4 @@
+#include <filesystem>
 #include <fstream>
 
 #include <unistd.h>
@@ -115,4 +116,33 @@ TEST(BenchmarkConfig, BadConfigsNameTheFileAndLineBeforeAnyRun)
                 "has no parameter 'rnage'");
     expectError("problem:\n  world: " + kWorld + "\nplanner:\n  - est\n  - rrtconect\n", ".yaml", 5,
                 "unknown planner 'rrtconect'");
+}
+
+TEST(BenchmarkConfig, BundledConfigsEqualTheirYamlTwins)
+{
+    const auto registry = plugins::builtinPlugins();
+    int configs = 0;
+    for (const auto &entry : std::filesystem::directory_iterator(SINGULARIS_CONFIGS_DIR))
+    {
+        if (entry.path().extension() != ".cfg")
+            continue;
+        ++configs;
+        const auto cfg = benchmarking::loadBenchmarkConfig(entry.path().string(), registry);
+        const auto yaml = benchmarking::loadBenchmarkConfig(std::filesystem::path(entry.path()).replace_extension(".yaml").string(), registry);
+        EXPECT_EQ(cfg.name, yaml.name);
+        EXPECT_EQ(cfg.world, yaml.world);
+        EXPECT_EQ(cfg.spaces, (std::vector<std::string>{"atlas", "projected"}));
+        EXPECT_EQ(cfg.spaces, yaml.spaces);
+        EXPECT_EQ(cfg.timeLimit, yaml.timeLimit);
+        EXPECT_EQ(cfg.runCount, yaml.runCount);
+        EXPECT_EQ(cfg.output, yaml.output);
+        std::vector<std::string> a, b;
+        for (const auto &p : cfg.planners)
+            a.push_back(p.planner);
+        for (const auto &p : yaml.planners)
+            b.push_back(p.planner);
+        EXPECT_EQ(a, (std::vector<std::string>{"atlas_astar", "atlas_gbf", "RRTConnect", "RRT", "KPIECE1", "PRM", "BITstar"}));
+        EXPECT_EQ(a, b);
+    }
+    EXPECT_EQ(configs, 4);  // the ch. 5 case studies
 }
