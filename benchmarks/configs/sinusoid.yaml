@@ -9,7 +9,7 @@ benchmark:
   run_count: 5
   output: sinusoid.log
   save_paths: none
-  simplify: true
+  simplify: false
 planner:
   - atlas_astar
   - atlas_gbf

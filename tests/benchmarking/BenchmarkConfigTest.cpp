@@ -136,6 +136,8 @@ TEST(BenchmarkConfig, BundledConfigsEqualTheirYamlTwins)
         EXPECT_EQ(cfg.timeLimit, yaml.timeLimit);
         EXPECT_EQ(cfg.runCount, yaml.runCount);
         EXPECT_EQ(cfg.output, yaml.output);
+        EXPECT_FALSE(cfg.simplify);  // the planners' own paths are compared
+        EXPECT_EQ(cfg.simplify, yaml.simplify);
         std::vector<std::string> a, b;
         for (const auto &p : cfg.planners)
             a.push_back(p.planner);
