@@ -128,9 +128,11 @@ namespace singularis::apps
             {
                 if (which == benchmarking::SavePaths::Shortest)
                 {
+                    // The first of the shortest: a deterministic planner gives equal lengths.
                     bool shortest = true;
                     for (const auto &other : result.paths)
-                        shortest = shortest && !(other.planner == path.planner && other.length < path.length);
+                        shortest = shortest && !(other.planner == path.planner &&
+                                                 (other.length < path.length || (other.length == path.length && other.run < path.run)));
                     if (!shortest)
                         continue;
                 }

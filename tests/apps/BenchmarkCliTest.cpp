@@ -1,7 +1,10 @@
 // End-to-end: `singularis benchmark` on the sinusoid (Sect. 5.4), the log converted by OMPL's
 // statistics script (Debian ompl-demos) and the SQLite db read back with python3's sqlite3.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 
 #include <unistd.h>
 
@@ -154,4 +157,29 @@ TEST(BenchmarkCli, BundledSinusoidConfigAndTwinGiveLogsTheReportTurnsIntoATable)
     EXPECT_NE(table.find("| rank | planner@space |"), std::string::npos) << table;
     EXPECT_TRUE(fs::exists(dir + "/plots/sinusoid-atlas.png"));
     EXPECT_TRUE(fs::exists(dir + "/plots/sinusoid-projected.png"));
+}
+
+TEST(BenchmarkCli, SavesTheShortestPathOfEachPlannerFromStartToGoal)
+{
+    const std::string dir = folder("paths");
+    std::ofstream(dir + "/p.cfg") << "[problem]\nworld = " << kWorld << "\n[benchmark]\ntime_limit = 1\nrun_count = 2\n"
+                                  << "save_paths = shortest\noutput = " << dir << "/p.log\n[planner]\natlas_astar=\n";
+    ASSERT_EQ(runCli("benchmark " + dir + "/p.cfg --quiet").status, 0);
+    std::vector<fs::path> files;
+    for (const auto &entry : fs::directory_iterator(dir + "/p.paths"))
+        files.push_back(entry.path());
+    ASSERT_EQ(files.size(), 1u);  // two runs, one planner: the shortest only
+    std::ifstream in(files[0]);
+    std::vector<std::vector<double>> states;
+    for (std::string line; std::getline(in, line);)
+    {
+        std::istringstream values(line);
+        states.emplace_back(std::istream_iterator<double>(values), std::istream_iterator<double>());
+        ASSERT_EQ(states.back().size(), 4u) << line;  // q1, q2, q3, b
+    }
+    ASSERT_GT(states.size(), 100u);
+    EXPECT_NEAR(states.front()[1], -4.325, 1e-9);
+    EXPECT_NEAR(states.back()[1], 4.325, 1e-9);
+    for (const auto &x : states)  // on the sinusoid: q1 = α cos(β (q2² + q3²))
+        EXPECT_NEAR(x[0], 0.5 * std::cos(0.25 * (x[1] * x[1] + x[2] * x[2])), 1e-8);
 }
