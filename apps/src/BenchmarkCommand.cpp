@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include <boost/program_options.hpp>
+#include <yaml-cpp/yaml.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -104,6 +105,21 @@ namespace singularis::apps
             std::cout << std::left << std::setw(34) << "experiment" << std::setw(30) << "planner" << std::right
                       << std::setw(8) << "solved" << std::setw(9) << "verified" << std::setw(7) << "none" << std::setw(11)
                       << "median s" << std::setw(10) << "length" << std::setw(12) << "min|detLy|" << "\n";
+        }
+
+        /** A YAML file with a `planning:` section; unreadable or malformed files count too, so
+            that the problem loader reports them. */
+        bool isPlanningProblem(const fs::path &file)
+        {
+            try
+            {
+                const YAML::Node root = YAML::LoadFile(file.string());
+                return !root.IsMap() || root["planning"];
+            }
+            catch (const YAML::Exception &)
+            {
+                return true;
+            }
         }
 
         /** OUTPUT, or OUTPUT with -SPACE before its extension when a config has several spaces. */
@@ -226,11 +242,11 @@ namespace singularis::apps
             throw UsageError{"no problem folder '" + folder.string() + "'\n" + usage};
         std::vector<fs::path> files;
         for (const auto &entry : fs::directory_iterator(folder))
-            if (entry.is_regular_file() && entry.path().extension() == ".yaml")
+            if (entry.is_regular_file() && entry.path().extension() == ".yaml" && isPlanningProblem(entry.path()))
                 files.push_back(entry.path());
         std::sort(files.begin(), files.end());
         if (files.empty())
-            throw UsageError{"no .yaml problem file in '" + folder.string() + "'"};
+            throw UsageError{"no .yaml problem file (with a 'planning' section) in '" + folder.string() + "'"};
 
         // (planner, space) pairs; everything is checked before the first run.
         std::vector<std::pair<std::string, std::string>> entrants;
@@ -274,7 +290,8 @@ namespace singularis::apps
             }
         }
         fs::create_directories(out);
-        const ompl::tools::Benchmark::Request request(timeLimit, 4096.0, runCount, 0.05, false, false, true);
+        // No simplification: the planners' own paths are compared, as in benchmarks/configs.
+        const ompl::tools::Benchmark::Request request(timeLimit, 4096.0, runCount, 0.05, false, false, false);
         printHeader();
         for (Entry &entry : pending)
         {

@@ -114,6 +114,8 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     const std::string dir = folder("competition");
     fs::create_directories(dir + "/problems");
     fs::copy_file(kWorld, dir + "/problems/sinusoid-plan.yaml");
+    // A mechanism without a `planning:` section is not a problem: skipped.
+    fs::copy_file(std::string(SINGULARIS_MODELS_DIR) + "/sinusoid.yaml", dir + "/problems/sinusoid.yaml");
     const std::string command = "competition " + dir + "/problems --planners atlas_astar,RRTConnect@atlas --run-count 1 "
                                 "--time-limit 1 --out " + dir + "/out";
     const auto first = runCli(command);
@@ -122,6 +124,7 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     const std::string b = dir + "/out/sinusoid-plan@atlas@RRTConnect.log";
     ASSERT_TRUE(fs::exists(a));
     ASSERT_TRUE(fs::exists(b));
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir + "/out"), fs::directory_iterator()), 2);
     // An interrupted competition: one log is missing; resuming redoes only that one.
     const std::string kept = readText(a);
     fs::remove(b);
