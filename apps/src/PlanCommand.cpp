@@ -19,6 +19,7 @@
 #include "Commands.h"
 #include "InterruptWatcher.h"
 #include "OutputFile.h"
+#include "singularis/benchmarking/Experiment.h"
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/planners/AtlasPlanner.h"
 #include "singularis/plugins/PluginRegistry.h"
@@ -405,14 +406,13 @@ namespace singularis::apps
         {
             std::string known;
             for (const auto &n : registry.planners().names())
-                known += (known.empty() ? "" : ", ") + (n.rfind("atlas_", 0) == 0 ? n : "ompl:" + n);
+                known += (known.empty() ? "" : ", ") + (benchmarking::ownsItsAtlas(n) ? n : "ompl:" + n);
             throw UsageError{"unknown planner '" + plannerName + "' (known: " + known + ")"};
         }
-        const bool ours = registered.rfind("atlas_", 0) == 0;
+        const bool ours = benchmarking::ownsItsAtlas(registered);
 
         PlanRun run;
-        run.context = planners::makePlanningContext(
-            problem, ours ? planners::ConstrainedSpaceType::Projected : planners::parseSpaceType(problem.space));
+        run.context = registry.spaces().get(ours ? "projected" : problem.space)(problem);
         const planners::PlanningContext &context = run.context;
         run.planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
         planners::configurePlanner(*run.planner, problem, context);
