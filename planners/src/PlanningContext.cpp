@@ -15,17 +15,6 @@
 
 namespace singularis::planners
 {
-    ConstrainedSpaceType parseSpaceType(const std::string &text)
-    {
-        if (text == "projected")
-            return ConstrainedSpaceType::Projected;
-        if (text == "atlas")
-            return ConstrainedSpaceType::Atlas;
-        if (text == "tangent_bundle")
-            return ConstrainedSpaceType::TangentBundle;
-        throw std::invalid_argument("unknown constrained space '" + text + "' (expected projected, atlas or tangent_bundle)");
-    }
-
     PlanningContext makePlanningContext(const PlanningProblem &problem, ConstrainedSpaceType type)
     {
         namespace ob = ompl::base;

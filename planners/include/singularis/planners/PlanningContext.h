@@ -13,16 +13,14 @@
 
 namespace singularis::planners
 {
-    /** OMPL's constrained state spaces (platform notes §2). */
+    /** OMPL's constrained state spaces (platform notes §2); by name, the `atlas`, `projected` and
+        `tangent_bundle` kinds of the plugin registry. */
     enum class ConstrainedSpaceType
     {
         Projected,
         Atlas,
         TangentBundle
     };
-
-    /** "projected", "atlas", "tangent_bundle"; throws std::invalid_argument otherwise. */
-    ConstrainedSpaceType parseSpaceType(const std::string &text);
 
     /** The OMPL objects of a planning problem. */
     struct PlanningContext
