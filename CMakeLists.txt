@@ -20,6 +20,11 @@ add_compile_options(-Wall -Wextra)
 if(SINGULARIS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan Eigen stops assuming that malloc is 16-byte aligned and allocates with its own
+  # offset scheme in our (inlined) code, while Debian's libompl, built without ASan, frees the same
+  # Eigen objects with plain free(): "attempting free on address which was not malloc()-ed".
+  # ASan's malloc is 16-byte aligned on x86-64, as glibc's, so keep Eigen's assumption.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
