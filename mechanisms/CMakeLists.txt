@@ -12,6 +12,7 @@ add_library(singularis_mechanisms
   src/SingularityClassification.cpp
   src/BoxClustering.cpp
   src/SingularPoints.cpp
+  src/Geometry.cpp
 )
 target_include_directories(singularis_mechanisms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(singularis_mechanisms PUBLIC singularis_solver yaml-cpp)

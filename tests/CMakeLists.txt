@@ -23,6 +23,7 @@ add_dependencies(test_cli singularis)
 include(${CMAKE_CURRENT_SOURCE_DIR}/bnp.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/singularities.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planning.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/validity.cmake OPTIONAL)
 
 # The plugin registry, with an external example plugin built as its own shared library.
 add_library(singularis_example_plugin MODULE plugins/example_plugin/ExamplePlugin.cpp)

@@ -246,7 +246,8 @@ namespace singularis::mechanisms
         if (!root.IsMap())
             in.fail(root, "expected a mechanism description (a map with 'name' and either 'variables'/'equations' or 'kind'/'links'/'joints')");
         in.checkKeys(root, {"name", "description", "seed", "constants", "variables", "equations", "inputs", "outputs",
-                            "kind", "links", "joints", "output", "planning"},
+                            "kind", "links", "joints", "output", "planning", "geometry", "world", "allow_collision",
+                            "validity"},
                      "a mechanism file");
         file.name = in.string(in.require(root, "name", "a mechanism file"), "'name'");
         if (const YAML::Node d = root["description"])
