@@ -1,3 +1,6 @@
 # Validity checking (issue 7): geometry, FCL collisions, box-set checkers, the `validity` command.
 singularis_test(test_validity
-  validity/GeometryTest.cpp)
+  validity/GeometryTest.cpp
+  validity/CollisionModelTest.cpp
+  validity/BoxSetValidityCheckerTest.cpp
+  LIBS singularis_state_spaces fcl)

@@ -1,18 +1,15 @@
 #include "singularis/state_spaces/DomainValidityChecker.h"
 
-#include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
-
 namespace singularis::state_spaces
 {
     DomainValidityChecker::DomainValidityChecker(const ompl::base::SpaceInformationPtr &si,
                                                  std::shared_ptr<const MechanismConstraint> constraint, int branch)
-      : ompl::base::StateValidityChecker(si), constraint_(std::move(constraint)), branch_(branch)
+      : ConfigurationValidityChecker(si), constraint_(std::move(constraint)), branch_(branch)
     {
     }
 
-    bool DomainValidityChecker::isValid(const ompl::base::State *state) const
+    bool DomainValidityChecker::isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
-        const auto &x = *state->as<ompl::base::ConstrainedStateSpace::StateType>();
         if (!constraint_->inDomain(x))
             return false;
         if (branch_ == 0)

@@ -2,8 +2,7 @@
 
 #include <memory>
 
-#include <ompl/base/StateValidityChecker.h>
-
+#include "singularis/state_spaces/ConfigurationValidityChecker.h"
 #include "singularis/state_spaces/MechanismConstraint.h"
 
 namespace singularis::state_spaces
@@ -14,13 +13,14 @@ namespace singularis::state_spaces
         bounds themselves, so this is what keeps an OMPL planner inside D; the sign test is an
         independent check (det computed from q, not from b) that a path never crosses the
         singularity locus between δ-steps. */
-    class DomainValidityChecker final : public ompl::base::StateValidityChecker
+    class DomainValidityChecker final : public ConfigurationValidityChecker
     {
     public:
         DomainValidityChecker(const ompl::base::SpaceInformationPtr &si,
                               std::shared_ptr<const MechanismConstraint> constraint, int branch = 0);
 
-        bool isValid(const ompl::base::State *state) const override;
+        using ConfigurationValidityChecker::isValid;
+        bool isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const override;
 
         /** +1 or −1: the required sign of the watched determinant; 0: any. */
         void setBranch(int branch)

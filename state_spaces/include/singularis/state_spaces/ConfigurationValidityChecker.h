@@ -1,0 +1,21 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <ompl/base/StateValidityChecker.h>
+
+namespace singularis::state_spaces
+{
+    /** A state validity checker on the ambient points x of a MechanismConstraint (q first), so that
+        the same check serves OMPL's constrained state spaces (isValid) and callers holding a bare
+        configuration (the `validity` command, tests, composites). */
+    class ConfigurationValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        using ompl::base::StateValidityChecker::StateValidityChecker;
+
+        /** Reads the state of a ConstrainedStateSpace as x. */
+        bool isValid(const ompl::base::State *state) const final;
+
+        virtual bool isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const = 0;
+    };
+}

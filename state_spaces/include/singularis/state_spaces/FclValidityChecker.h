@@ -1,0 +1,32 @@
+#pragma once
+
+#include <memory>
+
+#include "singularis/state_spaces/CollisionModel.h"
+#include "singularis/state_spaces/ConfigurationValidityChecker.h"
+
+namespace singularis::state_spaces
+{
+    /** Collision-free states (FCL): valid when no checked pair of bodies of the CollisionModel
+        intersects at q = x.head(n_q); the clearance is the smallest signed distance. One model
+        per checker: not thread-safe. */
+    class FclValidityChecker final : public ConfigurationValidityChecker
+    {
+    public:
+        FclValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionModel> model,
+                           int configurationDimension);
+
+        using ConfigurationValidityChecker::isValid;
+        bool isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const override;
+        double clearance(const ompl::base::State *state) const override;
+
+        const CollisionModel &model() const
+        {
+            return *model_;
+        }
+
+    private:
+        std::shared_ptr<const CollisionModel> model_;
+        int configurationDimension_;
+    };
+}
