@@ -8,6 +8,7 @@ add_executable(singularis
   src/SingularitiesCommand.cpp
   src/DemoCommand.cpp
   src/BenchmarkCommand.cpp
+  src/ValidityCommand.cpp
   src/Portrait.cpp
   src/PortraitProjection.cpp
   src/PortraitSvg.cpp

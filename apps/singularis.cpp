@@ -18,6 +18,7 @@ namespace
         "  singularities FILE.yaml --set SET --sigma S --out BOXES.json [...]  box approximation of a singularity set\n"
         "  benchmark CONFIG.cfg|CONFIG.yaml [--plugin-dir DIR] [--run-count N] [--time-limit T]  planners through OMPL's Benchmark (.log)\n"
         "  competition PROBLEM_DIR --planners P[@SPACE],... --out DIR [...]  problems x planners, resumable\n"
+        "  validity FILE.yaml [--coords n=v,...]    the file's validity checkers (collisions, box sets) at a configuration\n"
         "  demo [--problem PROBLEM.yaml] [--out-dir DIR]  a singularity set, a path around it, an SVG of both\n";
 }
 
@@ -32,6 +33,7 @@ int main(int argc, char **argv)
         {"demo", &demoCommand},
         {"benchmark", &benchmarkCommand},
         {"competition", &competitionCommand},
+        {"validity", &validityCommand},
     };
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
     {

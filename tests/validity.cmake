@@ -4,3 +4,9 @@ singularis_test(test_validity
   validity/CollisionModelTest.cpp
   validity/BoxSetValidityCheckerTest.cpp
   LIBS singularis_state_spaces fcl)
+singularis_test(test_validity_planning
+  validity/ObstaclePlanningTest.cpp
+  validity/SingularityBoxesPlanningTest.cpp
+  LIBS singularis_plugins fcl)
+singularis_test(test_validity_cli apps/ValidityCliTest.cpp)
+add_dependencies(test_validity_cli singularis)

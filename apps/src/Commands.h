@@ -30,6 +30,9 @@ namespace singularis::apps
     /** `singularis competition DIR --planners P,... --out DIR [...]`: every problem file of a folder ×
         planners, one .log per (problem, planner), skipped when it exists (BenchmarkCommand.cpp). */
     int competitionCommand(const std::vector<std::string> &args);
+    /** `singularis validity FILE.yaml [--coords name=value,...]`: the file's `validity:` checkers at
+        one configuration, as JSON (ValidityCommand.cpp). */
+    int validityCommand(const std::vector<std::string> &args);
 
     /** `singularis demo [--problem PROBLEM.yaml] [...]`: the watched singularity set of a planning
         problem (bundled: the sinusoid of Sect. 5.4), a path around it, and an SVG of both (DemoCommand.cpp). */

@@ -23,6 +23,7 @@
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/planners/AtlasPlanner.h"
 #include "singularis/plugins/PluginRegistry.h"
+#include "singularis/plugins/ValidityCheckers.h"
 #include "singularis/state_spaces/CSpaceConstraint.h"
 #include "singularis/state_spaces/VelocityDeterminant.h"
 
@@ -413,6 +414,7 @@ namespace singularis::apps
 
         PlanRun run;
         run.context = registry.spaces().get(ours ? "projected" : problem.space)(problem);
+        plugins::installValidityCheckers(run.context, problem, registry);
         const planners::PlanningContext &context = run.context;
         run.planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
         planners::configurePlanner(*run.planner, problem, context);

@@ -13,6 +13,7 @@
 #include <ompl/util/Console.h>
 
 #include "singularis/benchmarking/PathVerification.h"
+#include "singularis/plugins/ValidityCheckers.h"
 #include "singularis/planners/AtlasPlanner.h"
 
 namespace singularis::benchmarking
@@ -45,6 +46,7 @@ namespace singularis::benchmarking
         e.name = name;
         e.space = space;
         e.context = registry.spaces().get(space)(*problem);
+        plugins::installValidityCheckers(e.context, *problem, registry);  // the file's `validity:` list
         e.problem = std::move(problem);
         return e;
     }

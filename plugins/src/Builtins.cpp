@@ -20,6 +20,7 @@
 
 #include "singularis/planners/AtlasAStar.h"
 #include "singularis/planners/AtlasGBF.h"
+#include "singularis/plugins/ValidityCheckers.h"
 
 namespace singularis::plugins
 {
@@ -66,6 +67,7 @@ namespace singularis::plugins
             registry.spaces().add(
                 name, [type = type](const planners::PlanningProblem &p) { return planners::makePlanningContext(p, type); },
                 description);
+        addBuiltinValidityCheckers(registry);
         return registry;
     }
 }

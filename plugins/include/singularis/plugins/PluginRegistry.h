@@ -6,10 +6,14 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <yaml-cpp/yaml.h>
 
+#include "singularis/mechanisms/MechanismFile.h"
 #include "singularis/planners/PlanningContext.h"
 #include "singularis/plugins/Registry.h"
 #include "singularis/solver/BranchAndPrune.h"
+#include "singularis/state_spaces/ConfigurationValidityChecker.h"
+#include "singularis/state_spaces/MechanismConstraint.h"
 
 namespace boost::dll
 {
@@ -26,6 +30,25 @@ namespace singularis::plugins
 
     /** A kind of constrained state space: the OMPL objects of a planning problem on it. */
     using SpaceFactory = std::function<planners::PlanningContext(const planners::PlanningProblem &)>;
+
+    class PluginRegistry;
+
+    /** What a validity checker is built from: one entry of a file's `validity:` list
+        (docs/yaml-format.md), on the ambient space of a MechanismConstraint. */
+    struct ValidityCheckerRequest
+    {
+        const mechanisms::MechanismFile *file = nullptr;
+        std::shared_ptr<const state_spaces::MechanismConstraint> constraint;
+        std::vector<solver::Expression> fixedEquations;  ///< a slice of C (`planning: fixed:`)
+        ompl::base::SpaceInformationPtr si;
+        YAML::Node entry;    ///< the list entry, where errors are reported
+        YAML::Node options;  ///< its options map; a null node for a bare name
+        const PluginRegistry *registry = nullptr;  ///< for the solvers of on-demand box sets
+    };
+
+    /** A validity checker; throws mechanisms::InputError for bad options. */
+    using ValidityCheckerFactory =
+        std::function<std::shared_ptr<state_spaces::ConfigurationValidityChecker>(const ValidityCheckerRequest &)>;
 
     /** All the named, loadable parts of Singularis, one registry per kind. There is no global
         instance: builtinPlugins() makes one with the parts compiled in, and loadPlugins() adds
@@ -64,6 +87,14 @@ namespace singularis::plugins
         {
             return spaces_;
         }
+        Registry<ValidityCheckerFactory> &validityCheckers()
+        {
+            return validityCheckers_;
+        }
+        const Registry<ValidityCheckerFactory> &validityCheckers() const
+        {
+            return validityCheckers_;
+        }
 
         /** Loads every shared library (`*.so`) of a directory and calls its registration
             function, exported with SINGULARIS_PLUGIN (Plugin.h). The libraries stay loaded as
@@ -80,10 +111,11 @@ namespace singularis::plugins
         Registry<SolverFactory> solvers_{"solver"};
         Registry<PlannerFactory> planners_{"planner"};
         Registry<SpaceFactory> spaces_{"state space"};
+        Registry<ValidityCheckerFactory> validityCheckers_{"validity checker"};
     };
 
     /** A registry holding the built-in plugins (the `branch_and_prune` solver, our atlas planners,
         OMPL's geometric planners by their OMPL names, the `atlas`, `projected` and `tangent_bundle`
-        state spaces). */
+        state spaces, the `fcl`, `singularity_boxes` and `workspace_boxes` validity checkers). */
     PluginRegistry builtinPlugins();
 }

@@ -1,0 +1,115 @@
+// Collision-aware planning on the 3-RRR (issue 7): the post of three-rrr-obstacle.yaml blocks the
+// straight motion; the atlas planner and OMPL's RRTConnect go around it, re-checked by an
+// independent FCL model at every densified state.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
+#include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "../mechanisms/TestModels.h"
+#include "ThreeRrrSolids.h"
+#include "singularis/planners/AtlasPlanner.h"
+#include "singularis/plugins/ValidityCheckers.h"
+#include "singularis/state_spaces/CSpaceConstraint.h"
+
+using namespace singularis;
+
+namespace
+{
+    /** Points about `step` apart along consecutive states, each projected onto the problem's slice
+        of C by Newton (an independent CSpaceConstraint). */
+    std::vector<Eigen::VectorXd> densify(const planners::PlanningProblem &problem, const std::vector<Eigen::VectorXd> &states,
+                                         double step)
+    {
+        const state_spaces::CSpaceConstraint cspace(problem.file.formulation, planners::fixedEquations(problem),
+                                                    state_spaces::Avoid::Forward);
+        const int nq = cspace.configurationDimension();
+        std::vector<Eigen::VectorXd> dense;
+        for (std::size_t k = 0; k + 1 < states.size(); ++k)
+        {
+            const Eigen::VectorXd a = states[k].head(nq), b = states[k + 1].head(nq);
+            const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+            for (int i = 0; i < n; ++i)
+            {
+                Eigen::VectorXd q = a + (b - a) * (static_cast<double>(i) / n);
+                EXPECT_TRUE(cspace.project(q));
+                dense.push_back(q);
+            }
+        }
+        dense.push_back(states.back().head(nq));
+        return dense;
+    }
+
+    /** Densified states where the independent model finds a collision. */
+    int collidingStates(const planners::PlanningProblem &problem, const std::vector<Eigen::VectorXd> &dense,
+                        bool postOnly = false)
+    {
+        const test::ThreeRrrSolids solids;
+        int colliding = 0;
+        for (const Eigen::VectorXd &q : dense)
+        {
+            const auto found = solids.check(test::namedCoordinates(*problem.file.formulation, q)).collisions;
+            bool hit = false;
+            for (const std::string &pair : found)
+                hit = hit || !postOnly || pair.find("post") != std::string::npos;
+            colliding += hit;
+        }
+        return colliding;
+    }
+
+    /** Plans three-rrr-obstacle.yaml with a registered planner and its `validity: [fcl]`. */
+    std::vector<Eigen::VectorXd> plan(const planners::PlanningProblem &problem, const std::string &plannerName)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::RNG::setSeed(3);
+        const plugins::PluginRegistry registry = plugins::builtinPlugins();
+        planners::PlanningContext context = planners::makePlanningContext(problem, planners::ConstrainedSpaceType::Projected);
+        plugins::installValidityCheckers(context, problem, registry);
+        const auto planner = registry.planners().get(plannerName)(context.setup->getSpaceInformation());
+        planners::configurePlanner(*planner, problem, context);
+        context.setup->setPlanner(planner);
+        EXPECT_EQ(context.setup->solve(15.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
+        if (!dynamic_cast<planners::AtlasPlanner *>(planner.get()))
+            path.interpolate();
+        std::vector<Eigen::VectorXd> states;
+        for (const ompl::base::State *s : path.getStates())
+            states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+        return states;
+    }
+
+    void expectCollisionFree(const std::string &plannerName)
+    {
+        const planners::PlanningProblem problem = planners::loadPlanningProblem(test::modelPath("three-rrr-obstacle"));
+        const std::vector<Eigen::VectorXd> states = plan(problem, plannerName);
+        ASSERT_GE(states.size(), 2u);
+        const int nq = static_cast<int>(problem.startConfiguration.size());
+        EXPECT_LT((states.front().head(nq) - problem.startConfiguration).norm(), 1e-6);
+        EXPECT_LT((states.back().head(nq) - problem.goalConfiguration).norm(), 1e-6);
+        const std::vector<Eigen::VectorXd> dense = densify(problem, states, 0.005);
+        EXPECT_GT(dense.size(), 100u);
+        EXPECT_EQ(collidingStates(problem, dense), 0);
+    }
+}
+
+TEST(ObstaclePlanning, TheStraightLineHitsThePost)
+{
+    const planners::PlanningProblem problem = planners::loadPlanningProblem(test::modelPath("three-rrr-obstacle"));
+    const auto dense = densify(problem, {problem.startConfiguration, problem.goalConfiguration}, 0.005);
+    EXPECT_GT(collidingStates(problem, dense, true), 10);
+    EXPECT_EQ(collidingStates(problem, {problem.startConfiguration, problem.goalConfiguration}), 0);
+}
+
+TEST(ObstaclePlanning, AtlasAStarPathIsCollisionFree)
+{
+    expectCollisionFree("atlas_astar");
+}
+
+TEST(ObstaclePlanning, RRTConnectPathIsCollisionFree)
+{
+    expectCollisionFree("RRTConnect");
+}
