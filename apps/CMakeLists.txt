@@ -17,4 +17,5 @@ add_executable(singularis
 target_include_directories(singularis PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(singularis PRIVATE singularis_mechanisms Boost::program_options nlohmann_json::nlohmann_json)
 target_link_libraries(singularis PRIVATE singularis_plugins singularis_planners singularis_benchmarking)
-target_compile_definitions(singularis PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models")
+target_compile_definitions(singularis PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models"
+                                             SINGULARIS_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/benchmarks/scripts/report.py")

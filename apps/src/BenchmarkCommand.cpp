@@ -2,9 +2,14 @@
 // ompl::tools::Benchmark, .log files for ompl_benchmark_statistics and Planner Arena.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <boost/program_options.hpp>
 #include <yaml-cpp/yaml.h>
@@ -218,10 +223,52 @@ namespace singularis::apps
         return 0;
     }
 
+    namespace
+    {
+        std::string readFile(const std::string &path)
+        {
+            std::ifstream in(path);
+            return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        }
+
+        /** Every log of the competition folder (finished earlier or now) through report.py: one
+            Planner Arena db, DIR/competition.db, and the ranked table, DIR/ranking.md, also printed. */
+        int competitionReport(const fs::path &out, bool quiet)
+        {
+            const std::string script = SINGULARIS_REPORT_SCRIPT;
+            std::vector<std::string> argv = {"python3", script};
+            for (const auto &entry : fs::directory_iterator(out))
+                if (entry.path().extension() == ".log")
+                    argv.push_back(entry.path().string());
+            std::sort(argv.begin() + 2, argv.end());
+            if (argv.size() == 2)
+                throw UsageError{"no .log file in '" + out.string() + "'"};
+            const std::string db = (out / "competition.db").string(), table = (out / "ranking.md").string();
+            for (const std::string &a : {std::string("--db"), db, std::string("--markdown"), table, std::string("--rank")})
+                argv.push_back(a);
+            std::vector<char *> raw;
+            for (auto &a : argv)
+                raw.push_back(a.data());
+            raw.push_back(nullptr);
+            if (!quiet)
+                std::cerr << "competition: " << argv.size() - 7 << " logs -> " << db << ", " << table << "\n";
+            pid_t child = 0;
+            int status = 0;
+            if (posix_spawnp(&child, "python3", nullptr, nullptr, raw.data(), environ) != 0 ||
+                waitpid(child, &status, 0) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+            {
+                std::cerr << "competition: " << script << " failed; the logs are in " << out.string() << "\n";
+                return 1;
+            }
+            std::cout << "\n" << readFile(table);
+            return 0;
+        }
+    }
+
     int competitionCommand(const std::vector<std::string> &args)
     {
         const std::string usage = "usage: singularis competition PROBLEM_DIR --planners P[@SPACE],... --out DIR "
-                                  "[--run-count N] [--time-limit T] [--seed S] [--plugin-dir DIR]... [--quiet]";
+                                  "[--run-count N] [--time-limit T] [--seed S] [--plugin-dir DIR]... [--no-report] [--quiet]";
         po::options_description options("singularis competition");
         options.add_options()("problems", po::value<std::string>()->required(), "folder of YAML problem files")(
             "planners", po::value<std::string>()->required(), "planners, NAME or NAME@SPACE")(
@@ -230,7 +277,7 @@ namespace singularis::apps
             "time-limit", po::value<double>()->default_value(10.0), "seconds per run")(
             "seed", po::value<unsigned>()->default_value(1), "OMPL's random seed")(
             "plugin-dir", po::value<std::vector<std::string>>()->default_value({}, ""), "folder of plugins (*.so)")(
-            "quiet", "no progress");
+            "no-report", "only the logs: no competition.db and ranking.md")("quiet", "no progress");
         const po::variables_map vm = parse(args, options, "problems", usage);
         const unsigned runCount = vm["run-count"].as<unsigned>();
         const double timeLimit = vm["time-limit"].as<double>();
@@ -306,6 +353,6 @@ namespace singularis::apps
             }
             printSummary(entry.experiment.name, result.data);
         }
-        return 0;
+        return vm.count("no-report") ? 0 : competitionReport(out, vm.count("quiet") > 0);
     }
 }

@@ -124,11 +124,20 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     const std::string b = dir + "/out/sinusoid-plan@atlas@RRTConnect.log";
     ASSERT_TRUE(fs::exists(a));
     ASSERT_TRUE(fs::exists(b));
-    EXPECT_EQ(std::distance(fs::directory_iterator(dir + "/out"), fs::directory_iterator()), 2);
+    // One Planner Arena db of every log and the ranked table, printed too.
+    long logs = 0;
+    for (const auto &entry : fs::directory_iterator(dir + "/out"))
+        logs += entry.path().extension() == ".log";
+    EXPECT_EQ(logs, 2);
+    EXPECT_TRUE(fs::exists(dir + "/out/competition.db"));
+    const std::string ranking = readText(dir + "/out/ranking.md");
+    EXPECT_NE(ranking.find("AtlasAStar"), std::string::npos) << ranking;
+    EXPECT_NE(ranking.find("RRTConnect"), std::string::npos) << ranking;
+    EXPECT_NE(first.out.find(ranking), std::string::npos) << first.out;
     // An interrupted competition: one log is missing; resuming redoes only that one.
     const std::string kept = readText(a);
     fs::remove(b);
-    const auto second = runCli(command);
+    const auto second = runCli(command + " --no-report");
     ASSERT_EQ(second.status, 0) << second.err;
     EXPECT_NE(second.err.find(a + " exists, skipped"), std::string::npos) << second.err;
     EXPECT_EQ(readText(a), kept);
