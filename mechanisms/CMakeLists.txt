@@ -13,6 +13,9 @@ add_library(singularis_mechanisms
   src/BoxClustering.cpp
   src/SingularPoints.cpp
   src/Geometry.cpp
+  src/Hexapod.cpp
+  src/HexapodFile.cpp
+  src/WrenchFeasibility.cpp
 )
 target_include_directories(singularis_mechanisms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(singularis_mechanisms PUBLIC singularis_solver yaml-cpp)

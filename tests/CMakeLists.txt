@@ -15,7 +15,7 @@ endfunction()
 
 singularis_test(test_solver solver/ExpressionTest.cpp solver/ExpressionTapeTest.cpp solver/SystemTest.cpp solver/NewtonTest.cpp)
 singularis_test(test_mechanisms mechanisms/FormulationTest.cpp mechanisms/ModelsTest.cpp mechanisms/VelocityTest.cpp
-                mechanisms/BadInputTest.cpp)
+                mechanisms/BadInputTest.cpp mechanisms/HexapodTest.cpp)
 singularis_test(test_cli apps/CliTest.cpp)
 add_dependencies(test_cli singularis)
 

@@ -5,6 +5,7 @@
 #include <boost/program_options.hpp>
 
 #include "Commands.h"
+#include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/JointFormulation.h"
 #include "singularis/mechanisms/MechanismFile.h"
 
@@ -25,6 +26,30 @@ namespace singularis::apps
         }
     }
 
+    namespace
+    {
+        /** The summary of a hexapod file (Sect. 6.1). */
+        int checkHexapod(const std::string &path)
+        {
+            const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(path);
+            const mechanisms::Hexapod &h = file.hexapod;
+            const char *frames[] = {"base", "platform", "com"};
+            const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ");
+            std::cout << "mechanism: " << file.name << " (hexapod, "
+                      << (h.legs == mechanisms::Hexapod::Legs::Cable ? "cable" : "rigid") << " legs, " << h.units << ")\n";
+            std::cout << "file: " << file.path << "\n";
+            for (int i = 0; i < 6; ++i)
+                std::cout << "leg " << i + 1 << ": a = (" << h.base[i].transpose().format(vector) << "), b = (" << h.platform[i].transpose().format(vector)
+                          << "), length (" << h.lengthLimits[i].lo << ", " << h.lengthLimits[i].hi << "), force ("
+                          << h.forceLimits[i].lo << ", " << h.forceLimits[i].hi << ")\n";
+            std::cout << "wrench: center (" << h.wrench.center.transpose().format(vector) << "), frame "
+                      << frames[static_cast<int>(h.wrench.frame)] << "\n";
+            std::cout << "navigation manifold: 84 equations in 90 variables (6.13), dimension 6\n";
+            std::cout << "status: ok\n";
+            return 0;
+        }
+    }
+
     int checkCommand(const std::vector<std::string> &args)
     {
         po::options_description options("singularis check FILE.yaml");
@@ -42,6 +67,8 @@ namespace singularis::apps
             throw UsageError{std::string(e.what()) + "\nusage: singularis check FILE.yaml"};
         }
 
+        if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))
+            return checkHexapod(vm["file"].as<std::string>());
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         const mechanisms::MobilityReport report = mechanisms::checkMobility(file);
         const mechanisms::Formulation &f = *file.formulation;

@@ -1,0 +1,180 @@
+#include "singularis/mechanisms/HexapodFile.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "singularis/mechanisms/InputError.h"
+
+namespace singularis::mechanisms
+{
+    namespace
+    {
+        std::array<Eigen::Vector3d, 6> anchors(const YamlReader &in, const YAML::Node &node, const std::string &what)
+        {
+            in.sequence(node, "'" + what + "' (six [x, y, z])");
+            if (node.size() != 6)
+                in.fail(node, "expected '" + what + "' as a list of six anchor points [x, y, z], got " +
+                                  std::to_string(node.size()));
+            std::array<Eigen::Vector3d, 6> points;
+            for (std::size_t i = 0; i < 6; ++i)
+                points[i] = in.vector(node[i], 3, "anchor " + std::to_string(i + 1) + " of '" + what + "'");
+            return points;
+        }
+
+        /** One [lo, hi] for all legs, or six. */
+        std::array<solver::Interval, 6> limits(const YamlReader &in, const YAML::Node &node, const std::string &what)
+        {
+            in.sequence(node, "'" + what + "' ([lo, hi] or six [lo, hi])");
+            std::array<solver::Interval, 6> out;
+            if (node.size() == 2 && node[0].IsScalar())
+            {
+                out.fill(in.range(node, "'" + what + "'"));
+                return out;
+            }
+            if (node.size() != 6)
+                in.fail(node, "expected '" + what + "' as one pair [lo, hi] for all legs or six pairs, got " +
+                                  std::to_string(node.size()) + " entries");
+            for (std::size_t i = 0; i < 6; ++i)
+                out[i] = in.range(node[i], "'" + what + "' of leg " + std::to_string(i + 1));
+            return out;
+        }
+
+        Matrix6d shape(const YamlReader &in, const YAML::Node &node)
+        {
+            Matrix6d E;
+            if (node.IsScalar())
+            {
+                const double s = in.number(node, "the wrench 'shape' (a positive scalar or a 6x6 matrix)");
+                if (!(s > 0.0))
+                    in.fail(node, "expected the wrench 'shape' scalar to be positive (E = shape * I)");
+                return s * Matrix6d::Identity();
+            }
+            if (!node.IsSequence() || node.size() != 6)
+                in.fail(node, "expected the wrench 'shape' as a positive scalar or a 6x6 matrix (six rows of six numbers)");
+            for (int r = 0; r < 6; ++r)
+            {
+                if (!node[r].IsSequence() || node[r].size() != 6)
+                    in.fail(node[r], "expected row " + std::to_string(r + 1) + " of the wrench 'shape' as a list of 6 numbers");
+                for (int c = 0; c < 6; ++c)
+                    E(r, c) = in.number(node[r][c], "an entry of the wrench 'shape'");
+            }
+            if (!E.isApprox(E.transpose(), 1e-12))
+                in.fail(node, "expected the wrench 'shape' to be a symmetric matrix");
+            if (Eigen::SelfAdjointEigenSolver<Matrix6d>(E).eigenvalues().minCoeff() <= 0.0)
+                in.fail(node, "expected the wrench 'shape' to be positive definite");
+            return E;
+        }
+
+        WrenchEllipsoid wrench(const YamlReader &in, const YAML::Node &node)
+        {
+            in.map(node, "'wrench' ({center: [fx, fy, fz, mx, my, mz], shape: E, frame: base|platform|com})");
+            in.checkKeys(node, {"center", "shape", "frame", "com"}, "'wrench'");
+            WrenchEllipsoid w;
+            const YAML::Node center = in.require(node, "center", "'wrench'");
+            if (!center.IsSequence() || center.size() != 6)
+                in.fail(center, "expected the wrench 'center' as a list of 6 numbers (f; m)");
+            for (int i = 0; i < 6; ++i)
+                w.center[i] = in.number(center[i], "the wrench 'center'");
+            w.shape = shape(in, in.require(node, "shape", "'wrench'"));
+            const YAML::Node frame = node["frame"];
+            const std::string f = frame ? in.string(frame, "the wrench 'frame'") : "base";
+            if (f == "base")
+                w.frame = WrenchFrame::Base;
+            else if (f == "platform")
+                w.frame = WrenchFrame::Platform;
+            else if (f == "com")
+                w.frame = WrenchFrame::Com;
+            else
+                in.fail(frame, "unknown wrench frame '" + f + "' (expected base, platform or com)");
+            if (const YAML::Node com = node["com"])
+            {
+                if (w.frame != WrenchFrame::Com)
+                    in.fail(com, "'com' is only used with 'frame: com'");
+                w.com = in.vector(com, 3, "the centre of mass 'com' (in the platform frame)");
+            }
+            else if (w.frame == WrenchFrame::Com)
+                in.fail(node, "'frame: com' needs 'com: [x, y, z]', the centre of mass in the platform frame");
+            return w;
+        }
+    }
+
+    bool isHexapodFile(const std::string &path)
+    {
+        try
+        {
+            const YAML::Node root = YAML::LoadFile(path);
+            return root.IsMap() && root["hexapod"];
+        }
+        catch (const YAML::Exception &)
+        {
+            return false;
+        }
+    }
+
+    Hexapod readHexapod(const YamlReader &in, const YAML::Node &section)
+    {
+        in.map(section, "'hexapod'");
+        in.checkKeys(section,
+                     {"legs", "units", "base_anchors", "platform_anchors", "length_limits", "force_limits", "wrench",
+                      "orientation"},
+                     "'hexapod'");
+        Hexapod h;
+        const YAML::Node legs = in.require(section, "legs", "'hexapod'");
+        const std::string l = in.string(legs, "'legs'");
+        if (l != "cable" && l != "rigid")
+            in.fail(legs, "unknown legs '" + l + "' (expected cable or rigid)");
+        h.legs = l == "cable" ? Hexapod::Legs::Cable : Hexapod::Legs::Rigid;
+        if (const YAML::Node units = section["units"])
+        {
+            h.units = in.string(units, "'units'");
+            if (h.units != "mm" && h.units != "cm" && h.units != "m")
+                in.fail(units, "unknown units '" + h.units + "' (expected mm, cm or m)");
+        }
+        if (const YAML::Node o = section["orientation"])
+            if (in.string(o, "'orientation'") != "tilt_torsion")
+                in.fail(o, "unknown orientation '" + o.Scalar() + "' (expected tilt_torsion)");
+        h.base = anchors(in, in.require(section, "base_anchors", "'hexapod'"), "base_anchors");
+        h.platform = anchors(in, in.require(section, "platform_anchors", "'hexapod'"), "platform_anchors");
+        const YAML::Node lengthNode = in.require(section, "length_limits", "'hexapod'");
+        h.lengthLimits = limits(in, lengthNode, "length_limits");
+        for (const auto &r : h.lengthLimits)
+            if (!(r.lo > 0.0))
+                in.fail(lengthNode, "expected positive leg lengths in 'length_limits'");
+        const YAML::Node forceNode = in.require(section, "force_limits", "'hexapod'");
+        h.forceLimits = limits(in, forceNode, "force_limits");
+        if (h.legs == Hexapod::Legs::Cable)
+            for (const auto &r : h.forceLimits)
+                if (r.lo < 0.0)
+                    in.fail(forceNode, "cables only pull: expected non-negative tensions in 'force_limits'");
+        h.wrench = wrench(in, in.require(section, "wrench", "'hexapod'"));
+        return h;
+    }
+
+    HexapodFile loadHexapodFile(const std::string &path)
+    {
+        HexapodFile file;
+        file.path = path;
+        try
+        {
+            file.root = YAML::LoadFile(path);
+        }
+        catch (const YAML::BadFile &)
+        {
+            throw InputError(path, 0, 0, "cannot read the file");
+        }
+        catch (const YAML::ParserException &e)
+        {
+            throw InputError(path, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg);
+        }
+        YamlReader in(path);
+        const YAML::Node &root = file.root;
+        in.map(root, "a hexapod file");
+        in.checkKeys(root, {"name", "description", "constants", "hexapod", "planning"}, "a hexapod file");
+        file.name = in.string(in.require(root, "name", "a hexapod file"), "'name'");
+        if (const YAML::Node d = root["description"])
+            file.description = in.string(d, "'description'");
+        in.readConstants(root["constants"]);
+        file.hexapod = readHexapod(in, in.require(root, "hexapod", "a hexapod file"));
+        return file;
+    }
+}

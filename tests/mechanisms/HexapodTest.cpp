@@ -1,0 +1,181 @@
+// The hexapod model of Sect. 6.1: the YAML section, tilt-and-torsion angles, the wrench frame
+// conversions (6.21)-(6.22) and the independent wrench-feasibility check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "singularis/mechanisms/HexapodFile.h"
+#include "singularis/mechanisms/InputError.h"
+#include "singularis/mechanisms/WrenchFeasibility.h"
+
+using namespace singularis::mechanisms;
+
+namespace
+{
+    const std::string kHexacrane = std::string(SINGULARIS_MODELS_DIR) + "/hexacrane-sphere.yaml";
+
+    Vector6d spherePose(double w1, double w2)
+    {
+        Vector6d u;
+        u << 130 * std::cos(w1) * std::sin(w2), 130 * std::sin(w1) * std::sin(w2), 306 + 130 * std::cos(w2), w1, w2, 0;
+        return u;
+    }
+}
+
+TEST(HexapodFile, ReadsTheHexacraneSection)
+{
+    const HexapodFile f = loadHexapodFile(kHexacrane);
+    const Hexapod &h = f.hexapod;
+    EXPECT_EQ(f.name, "hexacrane-sphere");
+    EXPECT_EQ(h.legs, Hexapod::Legs::Cable);
+    EXPECT_EQ(h.units, "mm");
+    EXPECT_NEAR((h.base[2] - Eigen::Vector3d(-175, 350 * std::sqrt(3.0) / 2, 600)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((h.platform[3] - Eigen::Vector3d(-150, 0, -50)).norm(), 0.0, 1e-9);
+    for (int i = 0; i < 6; ++i)
+    {
+        EXPECT_EQ(h.lengthLimits[i].lo, 200);
+        EXPECT_EQ(h.lengthLimits[i].hi, 600);
+        EXPECT_EQ(h.forceLimits[i].lo, 0.1);
+        EXPECT_EQ(h.forceLimits[i].hi, 6.58);
+    }
+    EXPECT_TRUE(h.wrench.shape.isApprox(1e4 * Matrix6d::Identity()));
+    EXPECT_NEAR(h.wrench.center[2], -0.6 * 9.81, 1e-12);
+    EXPECT_EQ(h.wrench.frame, WrenchFrame::Com);
+    EXPECT_TRUE(isHexapodFile(kHexacrane));
+    EXPECT_FALSE(isHexapodFile(std::string(SINGULARIS_MODELS_DIR) + "/gough-stewart.yaml"));
+}
+
+TEST(TiltTorsion, AxisIsAzimuthAndTiltAndDerivativesMatchCentralDifferences)
+{
+    const double phi = 0.7, theta = -0.4, sigma = 1.3;
+    const Eigen::Matrix3d R = tiltTorsion(phi, theta, sigma);
+    EXPECT_NEAR((R.col(2) - Eigen::Vector3d(std::cos(phi) * std::sin(theta), std::sin(phi) * std::sin(theta),
+                                            std::cos(theta))).norm(), 0.0, 1e-15);
+    EXPECT_NEAR((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-15);
+    // (φ, θ, σ) and (φ + π, −θ, σ) are the same orientation (Sect. 6.4).
+    EXPECT_NEAR((tiltTorsion(phi + M_PI, -theta, sigma) - R).norm(), 0.0, 1e-14);
+    const auto dR = tiltTorsionDerivatives(phi, theta, sigma);
+    const double h = 1e-6;
+    const double a[3] = {phi, theta, sigma};
+    for (int k = 0; k < 3; ++k)
+    {
+        double p[3] = {a[0], a[1], a[2]}, m[3] = {a[0], a[1], a[2]};
+        p[k] += h;
+        m[k] -= h;
+        const Eigen::Matrix3d fd = (tiltTorsion(p[0], p[1], p[2]) - tiltTorsion(m[0], m[1], m[2])) / (2 * h);
+        EXPECT_NEAR((fd - dR[k]).norm(), 0.0, 1e-9) << k;
+    }
+}
+
+TEST(WrenchTransform, MovesAForceAtAPointToItsMomentAboutTheOrigin)  // (6.21)-(6.22)
+{
+    const Eigen::Matrix3d R = tiltTorsion(0.3, 0.8, -0.5);
+    const Eigen::Vector3d origin(10, -20, 300);
+    const Matrix6d e = wrenchTransform(R, origin), inverse = inverseWrenchTransform(R, origin);
+    EXPECT_NEAR((e * inverse - Matrix6d::Identity()).norm(), 0.0, 1e-12);
+    // A pure force f^j at the origin of F_j: in F_i the force R f^j with moment origin × R f^j.
+    Vector6d w;
+    w << 1, 2, 3, 0, 0, 0;
+    const Vector6d wi = e * w;
+    const Eigen::Vector3d f = R * w.head<3>();
+    EXPECT_NEAR((wi.head<3>() - f).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((wi.tail<3>() - origin.cross(f)).norm(), 0.0, 1e-9);
+}
+
+TEST(WrenchTransform, MapsTheEllipsoidSurfaceOntoTheBaseFrameEllipsoid)
+{
+    Hexapod h = loadHexapodFile(kHexacrane).hexapod;
+    for (WrenchFrame frame : {WrenchFrame::Platform, WrenchFrame::Com})
+    {
+        h.wrench.frame = frame;
+        h.wrench.com = Eigen::Vector3d(5, -7, 20);
+        Matrix6d A = Matrix6d::Random();
+        h.wrench.shape = A * A.transpose() + Matrix6d::Identity();
+        h.wrench.center << 0.1, 0.2, -5, 3, -1, 2;
+        const Vector6d pose = spherePose(0.55, 0.75);
+        Eigen::Matrix3d Rk;
+        Eigen::Vector3d ok;
+        h.wrenchFrame(pose.head<3>(), tiltTorsion(pose[3], pose[4], pose[5]), Rk, ok);
+        const Vector6d dw = Vector6d::Random();
+        const Vector6d wk = h.wrench.center + dw / std::sqrt(dw.dot(h.wrench.shape * dw));  // on ∂K, frame k
+        const Vector6d w1 = wrenchTransform(Rk, ok) * wk;
+        const Vector6d d1 = w1 - h.baseWrenchCenter(pose);
+        EXPECT_NEAR(d1.dot(h.baseWrenchShape(pose) * d1), 1.0, 1e-9);
+    }
+}
+
+TEST(WrenchFeasibility, SymmetricPoseSharesTheWeightEquallyAndIsFeasible)
+{
+    const Hexapod h = loadHexapodFile(kHexacrane).hexapod;
+    const Vector6d pose = spherePose(0.55, 0.0);  // above the sphere, platform level
+    const WrenchFeasibilityCheck c = checkWrenchFeasibility(h, pose);
+    EXPECT_TRUE(c.feasible());
+    // Independent statics: six equal tensions f with 6 f u_z = weight.
+    const Eigen::Vector3d d = pose.head<3>() + h.platform[0] - h.base[0];
+    const double f = 0.6 * 9.81 / (6.0 * std::abs(d.z()) / d.norm());
+    const double radius = 0.02;  // the ellipsoid of E = 1e4 I changes forces by well under 0.02 N
+    for (int i = 0; i < 6; ++i)
+    {
+        EXPECT_NEAR(c.minForces[i], f, radius);
+        EXPECT_NEAR(c.maxForces[i], f, radius);
+        EXPECT_LT(c.minForces[i], c.maxForces[i]);
+    }
+    EXPECT_GT(c.detJ, 0.0);
+}
+
+TEST(WrenchFeasibility, MidwayOnTheLatitudeTheCablesCannotHold)  // Sect. 6.4.2
+{
+    const Hexapod h = loadHexapodFile(kHexacrane).hexapod;
+    EXPECT_TRUE(checkWrenchFeasibility(h, spherePose(0.55, M_PI / 2)).feasible());  // q1
+    EXPECT_TRUE(checkWrenchFeasibility(h, spherePose(0.55, 0.75)).feasible());      // q2
+    EXPECT_TRUE(checkWrenchFeasibility(h, spherePose(2.63, 0.75)).feasible());      // q3
+    const WrenchFeasibilityCheck mid = checkWrenchFeasibility(h, spherePose(2.0, 0.75));
+    EXPECT_TRUE(mid.lengthsInside);
+    EXPECT_FALSE(mid.forcesInside);
+}
+
+namespace
+{
+    struct BadHexapod
+    {
+        const char *file;
+        int line;
+        int column;
+        const char *expected;
+    };
+
+    void PrintTo(const BadHexapod &f, std::ostream *os)
+    {
+        *os << f.file;
+    }
+}
+
+class BadHexapodInput : public ::testing::TestWithParam<BadHexapod>
+{
+};
+
+TEST_P(BadHexapodInput, GivesOneErrorAtTheNodeAtFault)
+{
+    const std::string path = std::string(SINGULARIS_TEST_DATA_DIR) + "/bad/" + GetParam().file;
+    try
+    {
+        loadHexapodFile(path);
+        FAIL() << path << " was accepted";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.line(), GetParam().line) << e.what();
+        EXPECT_EQ(e.column(), GetParam().column) << e.what();
+        EXPECT_NE(e.message().find(GetParam().expected), std::string::npos) << e.what();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Files, BadHexapodInput,
+                         ::testing::Values(BadHexapod{"hexapod-five-anchors.yaml", 9, 21, "six anchor points"},
+                                           BadHexapod{"hexapod-unknown-legs.yaml", 6, 9, "unknown legs"},
+                                           BadHexapod{"hexapod-limits-count.yaml", 10, 18, "one pair [lo, hi]"},
+                                           BadHexapod{"hexapod-pushing-cable.yaml", 11, 17, "cables only pull"},
+                                           BadHexapod{"hexapod-shape-not-symmetric.yaml", 12, 52, "symmetric"},
+                                           BadHexapod{"hexapod-com-missing.yaml", 12, 11, "needs 'com"},
+                                           BadHexapod{"hexapod-unknown-frame.yaml", 12, 66, "unknown wrench frame"},
+                                           BadHexapod{"hexapod-unknown-key.yaml", 13, 3, "unknown key 'orientaton'"}));
