@@ -5,6 +5,7 @@ add_library(singularis_state_spaces
   src/VelocityDeterminant.cpp
   src/MechanismConstraint.cpp
   src/SingularityFreeConstraint.cpp
+  src/WrenchFeasibleConstraint.cpp
   src/CSpaceConstraint.cpp
   src/ConfigurationValidityChecker.cpp
   src/DomainValidityChecker.cpp
