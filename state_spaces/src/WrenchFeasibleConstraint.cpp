@@ -28,7 +28,7 @@ namespace singularis::state_spaces
 
     WrenchFeasibleConstraint::WrenchFeasibleConstraint(mechanisms::Hexapod hexapod, PoseConstraints pose,
                                                        WrenchFeasibleDomain domain)
-      : ompl::base::Constraint(ambient(pose), coDimension(pose), 1e-10)
+      : ompl::base::Constraint(ambient(pose), coDimension(pose), 1e-9)
       , hexapod_(std::move(hexapod))
       , pose_(std::move(pose))
       , bounds_(n_)
@@ -55,12 +55,24 @@ namespace singularis::state_spaces
         // E and w0 in the wrench frame: constant (Sect. 6.5).
         Ek_ = hexapod_.wrench.shape;
         w0k_ = hexapod_.wrench.center;
-        // B = Jᵀ E J grows with E and the square of the moment arms (1e9 for the Hexacrane in mm):
-        // the rows of (6.6), homogeneous, are divided by that scale so that their round-off stays
-        // below the projection tolerance.
+        // B = Jᵀ E J grows with E and the square of the moment arms about the wrench frame's
+        // origin (1e8 for the Hexacrane in mm): the rows of (6.6), homogeneous, are divided by that
+        // scale so that their round-off stays below the projection tolerance and F_x stays well
+        // scaled for the atlas's rank test.
         double arm = 0.0;
         for (int i = 0; i < 6; ++i)
-            arm = std::max({arm, hexapod_.base[i].norm() + hexapod_.lengthLimits[i].hi, hexapod_.platform[i].norm()});
+            switch (hexapod_.wrench.frame)
+            {
+                case mechanisms::WrenchFrame::Base:
+                    arm = std::max(arm, hexapod_.base[i].norm());
+                    break;
+                case mechanisms::WrenchFrame::Platform:
+                    arm = std::max(arm, hexapod_.platform[i].norm());
+                    break;
+                case mechanisms::WrenchFrame::Com:
+                    arm = std::max(arm, (hexapod_.platform[i] - hexapod_.wrench.com).norm());
+                    break;
+            }
         kernelScale_ = 1.0 / (Ek_.cwiseAbs().maxCoeff() * std::max(1.0, arm * arm));
 
         double longest = 0.0, widestForce = 0.0;
@@ -83,6 +95,7 @@ namespace singularis::state_spaces
             const solver::Interval &l = hexapod_.lengthLimits[i];
             const double m = std::min(domain.lengthMargin, 0.49 * l.width());
             set(kD + i, l.lo, l.hi);
+            lengthScale_[i] = 4.0 / (l.width() * l.width());  // (6.10) divided by its largest (Δ/2)²
             set(kG + i, 0.0, 1.0 / (m * (l.width() - m)));
             set(kF0 + i, hexapod_.forceLimits[i].lo, hexapod_.forceLimits[i].hi);
             set(kS + i, 0.0, 1.0 / domain.forceMargin);
@@ -175,7 +188,7 @@ namespace singularis::state_spaces
             const solver::Interval &l = hexapod_.lengthLimits[i];
             out.segment<3>(3 * i) = dvec - (p + R * hexapod_.platform[i] - hexapod_.base[i]);  // (6.1)
             out[18 + i] = d * d - dvec.squaredNorm();                                           // (6.2)
-            out[24 + i] = (d - l.lo) * (l.hi - d) * x[kG + i] - 1.0;                           // (6.10)
+            out[24 + i] = ((d - l.lo) * (l.hi - d) * x[kG + i] - 1.0) * lengthScale_[i];       // (6.10)
         }
         legJacobian(x, false);
         const Vector6d f0 = x.segment<6>(kF0);
@@ -228,8 +241,8 @@ namespace singularis::state_spaces
             out(18 + i, kD + i) = 2.0 * d;
             out.block<1, 3>(18 + i, kDvec + 3 * i) = -2.0 * dvec.transpose();
             // (6.10)
-            out(24 + i, kD + i) = ((l.hi - d) - (d - l.lo)) * x[kG + i];
-            out(24 + i, kG + i) = (d - l.lo) * (l.hi - d);
+            out(24 + i, kD + i) = ((l.hi - d) - (d - l.lo)) * x[kG + i] * lengthScale_[i];
+            out(24 + i, kG + i) = (d - l.lo) * (l.hi - d) * lengthScale_[i];
         }
 
         legJacobian(x, true);

@@ -29,8 +29,8 @@ TEST(HexapodFile, ReadsTheHexacraneSection)
     EXPECT_EQ(f.name, "hexacrane-sphere");
     EXPECT_EQ(h.legs, Hexapod::Legs::Cable);
     EXPECT_EQ(h.units, "mm");
-    EXPECT_NEAR((h.base[2] - Eigen::Vector3d(-175, 350 * std::sqrt(3.0) / 2, 600)).norm(), 0.0, 1e-9);
-    EXPECT_NEAR((h.platform[3] - Eigen::Vector3d(-150, 0, -50)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((h.base[2] - Eigen::Vector3d(250 * std::sqrt(3.0), 250, 550)).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((h.platform[3] - Eigen::Vector3d(0, 90, -75)).norm(), 0.0, 1e-9);
     for (int i = 0; i < 6; ++i)
     {
         EXPECT_EQ(h.lengthLimits[i].lo, 200);
@@ -112,7 +112,7 @@ TEST(WrenchFeasibility, SymmetricPoseSharesTheWeightEquallyAndIsFeasible)
     EXPECT_TRUE(c.feasible());
     // Independent statics: six equal tensions f with 6 f u_z = weight.
     const Eigen::Vector3d d = pose.head<3>() + h.platform[0] - h.base[0];
-    const double f = 0.6 * 9.81 / (6.0 * std::abs(d.z()) / d.norm());
+    const double f = 0.6 * 9.81 / (6.0 * std::abs(d.z()) / d.norm());  // the same for every leg
     const double radius = 0.02;  // the ellipsoid of E = 1e4 I changes forces by well under 0.02 N
     for (int i = 0; i < 6; ++i)
     {
@@ -129,7 +129,7 @@ TEST(WrenchFeasibility, MidwayOnTheLatitudeTheCablesCannotHold)  // Sect. 6.4.2
     EXPECT_TRUE(checkWrenchFeasibility(h, spherePose(0.55, M_PI / 2)).feasible());  // q1
     EXPECT_TRUE(checkWrenchFeasibility(h, spherePose(0.55, 0.75)).feasible());      // q2
     EXPECT_TRUE(checkWrenchFeasibility(h, spherePose(2.63, 0.75)).feasible());      // q3
-    const WrenchFeasibilityCheck mid = checkWrenchFeasibility(h, spherePose(2.0, 0.75));
+    const WrenchFeasibilityCheck mid = checkWrenchFeasibility(h, spherePose(1.0, 0.75));
     EXPECT_TRUE(mid.lengthsInside);
     EXPECT_FALSE(mid.forcesInside);
 }

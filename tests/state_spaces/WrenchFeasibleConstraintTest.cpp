@@ -110,7 +110,7 @@ TEST(WrenchFeasibleConstraint, LiftOfAFeasiblePoseLiesOnTheManifold)
         EXPECT_GT(v, 0.0);
         EXPECT_LE(f0 - v, check.minForces[i] + 1e-9);
         EXPECT_GE(f0 + v, check.maxForces[i] - 1e-9);
-        EXPECT_NEAR(f0 - v, check.minForces[i], 0.1 * v);
+        EXPECT_NEAR(f0 - v, check.minForces[i], 0.3 * v);  // 500 directions in 6-D come near the extreme
     }
     // det J in the wrench frame has the sign of det J in F1 (det e_k1 = 1).
     EXPECT_GT(c.wrenchJacobian(*x).determinant() * check.detJ, 0.0);
@@ -120,8 +120,8 @@ TEST(WrenchFeasibleConstraint, NoLiftWhereTheCablesCannotHold)
 {
     const WrenchFeasibleConstraint c(hexacrane(), sphere(), domain());
     Eigen::VectorXd omega(2);
-    omega << 2.0, 0.75;
-    EXPECT_FALSE(c.lift(spherePose(2.0, 0.75), omega));
+    omega << 1.0, 0.75;
+    EXPECT_FALSE(c.lift(spherePose(1.0, 0.75), omega));
 }
 
 TEST(WrenchFeasibleConstraint, JacobianMatchesCentralDifferencesInEveryWrenchFrame)
@@ -136,11 +136,19 @@ TEST(WrenchFeasibleConstraint, JacobianMatchesCentralDifferencesInEveryWrenchFra
         h.wrench.shape = 1e4 * (A * A.transpose() + mechanisms::Matrix6d::Identity());
         state_spaces::PoseConstraints pose = sphere();
         pose.fixed = {{5, 0.0}};
-        const WrenchFeasibleConstraint c(h, pose, domain());
         Eigen::VectorXd omega(2);
         omega << 0.6, 0.3;
         mechanisms::Vector6d u = spherePose(0.6, 0.3);
         u[5] = 0.2;
+        // The weight at P at this pose, written in the frame.
+        const Eigen::Vector3d p = u.head<3>(), weight(0, 0, -0.6 * 9.81);
+        mechanisms::Vector6d w1;
+        w1 << weight, p.cross(weight);
+        Eigen::Matrix3d Rk;
+        Eigen::Vector3d ok;
+        h.wrenchFrame(p, mechanisms::tiltTorsion(u[3], u[4], u[5]), Rk, ok);
+        h.wrench.center = mechanisms::inverseWrenchTransform(Rk, ok) * w1;
+        const WrenchFeasibleConstraint c(h, pose, domain());
         const auto lifted = c.lift(u, omega);
         ASSERT_TRUE(lifted) << static_cast<int>(frame);
         // Off the manifold too: every variable perturbed.

@@ -45,7 +45,7 @@ namespace singularis::state_spaces
         dvec_iᵀdvec_i, (6.10) (d_i − d⁻)(d⁺ − d_i) g_i = 1, (6.4) J f0 = w0, (6.5) v_iᵀ B v_i = 1,
         (6.6) B_{-i} v_i = 0, (6.11) (f0_i − v_ii − f⁻) s_i = 1, (6.12) (f⁺ − f0_i − v_ii) t_i = 1,
         then (6.14) and (6.15): 84 + #fixed + #equations rows (the rows of (6.6) divided by the scale of
-        B, which leaves M unchanged). J is written in the wrench's own
+        B and those of (6.10) by (Δ_i/2)², which leaves M unchanged and F_x well scaled). J is written in the wrench's own
         frame F_k (column i = (R_kᵀ u_i; R_kᵀ (r_i × u_i)), u_i = dvec_i/d_i, r_i = p + R b_i − o_k),
         which is e_k1 J of F1 by (6.21), so that w0 and E stay constant; B = Jᵀ E J. On M every
         pose is wrench-feasible and det J ≠ 0 (Sect. 6.3). The Jacobian is analytic.
@@ -110,6 +110,7 @@ namespace singularis::state_spaces
         mechanisms::Matrix6d Ek_;   ///< E in the wrench frame
         mechanisms::Vector6d w0k_;  ///< w0 in the wrench frame
         double kernelScale_ = 1.0;  ///< factor of the rows (6.6)
+        std::array<double, 6> lengthScale_{};  ///< factors of the rows (6.10)
 
         mutable mechanisms::Matrix6d J_;
         mutable std::array<mechanisms::Matrix6d, 30> dJ_;
