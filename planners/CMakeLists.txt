@@ -9,6 +9,8 @@ add_library(singularis_planners
   src/AtlasGBF.cpp
   src/PlanningProblem.cpp
   src/PlanningContext.cpp
+  src/HexapodCosts.cpp
+  src/HexapodPlanning.cpp
 )
 target_include_directories(singularis_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(singularis_planners SYSTEM PRIVATE ${NANOFLANN_INCLUDE_DIR})

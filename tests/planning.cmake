@@ -6,6 +6,7 @@ singularis_test(test_planning
   planners/AtlasTest.cpp
   planners/AtlasPlannerTest.cpp
   planners/OmplPlannersTest.cpp
+  planners/HexapodPlanningTest.cpp
   LIBS singularis_planners)
 singularis_test(test_plan_cli apps/PlanCliTest.cpp)
 add_dependencies(test_plan_cli singularis)

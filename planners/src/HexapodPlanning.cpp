@@ -1,0 +1,390 @@
+#include "singularis/planners/HexapodPlanning.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <Eigen/QR>
+#include <ompl/base/ConstrainedSpaceInformation.h>
+#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
+#include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
+
+#include "singularis/mechanisms/InputError.h"
+#include "singularis/mechanisms/WrenchFeasibility.h"
+#include "singularis/mechanisms/YamlReader.h"
+#include "singularis/planners/HexapodCosts.h"
+
+namespace singularis::planners
+{
+    namespace
+    {
+        const std::vector<std::string> kPoseNames = {"x", "y", "z", "phi", "theta", "sigma"};
+
+        double positive(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &what)
+        {
+            const double v = in.number(node, what);
+            if (!(v > 0.0))
+                in.fail(node, "expected " + what + " as a positive number");
+            return v;
+        }
+
+        /** name → value of a start, goal or seed map, names among `names`. */
+        std::map<int, double> values(const mechanisms::YamlReader &in, const YAML::Node &node,
+                                     const std::vector<std::string> &names, const std::string &what)
+        {
+            in.map(node, "'" + what + "' (coordinate: value)");
+            std::map<int, double> out;
+            for (const auto &kv : node)
+            {
+                const std::string name = in.string(kv.first, "a coordinate name");
+                const auto it = std::find(names.begin(), names.end(), name);
+                if (it == names.end())
+                    in.fail(kv.first, "'" + what + "' names '" + name + "', which is not one of " + mechanisms::joinNames(names));
+                out[static_cast<int>(it - names.begin())] = in.number(kv.second, "the value of '" + name + "'");
+            }
+            return out;
+        }
+
+        /** Newton on (6.14), (6.15) and the given coordinates for u = (pose, ω), from `seed`. */
+        Eigen::VectorXd completePose(const mechanisms::YamlReader &in, const YAML::Node &node,
+                                     const HexapodPlanningProblem &p, const std::map<int, double> &given,
+                                     Eigen::VectorXd u, const std::string &what)
+        {
+            const int n = static_cast<int>(u.size());
+            std::vector<solver::Expression> rows;
+            for (const auto &[index, value] : p.pose.fixed)
+            {
+                if (given.count(index))
+                    in.fail(node, "'" + kPoseNames[index] + "' is both in '" + what + "' and in 'fixed'");
+                rows.push_back(solver::Expression::variable(index) - value);
+            }
+            rows.insert(rows.end(), p.pose.equations.begin(), p.pose.equations.end());
+            for (const auto &[index, value] : given)
+                rows.push_back(solver::Expression::variable(index) - value);
+            const int m = static_cast<int>(rows.size());
+            if (m < n)
+                in.fail(node, "the " + what + " does not determine the pose: give " + std::to_string(n - m) +
+                                  " more of " + mechanisms::joinNames(p.coordinateNames()));
+            Eigen::VectorXd F(m);
+            Eigen::MatrixXd J(m, n);
+            for (int iteration = 0; iteration < 50; ++iteration)
+            {
+                for (int r = 0; r < m; ++r)
+                {
+                    F[r] = rows[r].evaluate(u.data());
+                    for (int c = 0; c < n; ++c)
+                        J(r, c) = rows[r].derivative(c).evaluate(u.data());
+                }
+                const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(J);
+                if (F.lpNorm<Eigen::Infinity>() < 1e-12)
+                {
+                    if (qr.rank() < n)
+                        break;
+                    return u;
+                }
+                u -= qr.solve(F);
+                if (!u.allFinite())
+                    break;
+            }
+            in.fail(node, "the " + what + " pose could not be completed from the pose constraints by Newton: give other "
+                          "coordinates or a '" + what + "_seed' closer to it");
+        }
+    }
+
+    std::vector<std::string> HexapodPlanningProblem::coordinateNames() const
+    {
+        std::vector<std::string> names = kPoseNames;
+        names.insert(names.end(), pose.parameterNames.begin(), pose.parameterNames.end());
+        return names;
+    }
+
+    HexapodPlanningProblem loadHexapodPlanningProblem(const std::string &path)
+    {
+        HexapodPlanningProblem p;
+        p.file = mechanisms::loadHexapodFile(path);
+        const mechanisms::Hexapod &h = p.file.hexapod;
+        mechanisms::YamlReader in(path);
+        in.readConstants(p.file.root["constants"]);
+        const YAML::Node planning = in.require(p.file.root, "planning", "a planning problem");
+        in.map(planning, "'planning'");
+        in.checkKeys(planning,
+                     {"start", "goal", "start_seed", "goal_seed", "fixed", "pose_parameters", "pose_equations", "domain",
+                      "length_margin", "force_margin", "cost", "planner", "time_limit", "r", "epsilon", "alpha", "delta",
+                      "max_charts", "full_atlas", "space", "parameters"},
+                     "'planning' of a hexapod");
+
+        // The domain: pose ranges (default: the reach of the legs, φ ∈ [0, π] as in Sect. 6.4.1).
+        double reach = 0.0;
+        for (int i = 0; i < 6; ++i)
+            reach = std::max(reach, h.lengthLimits[i].hi + h.platform[i].norm());
+        for (int c = 0; c < 3; ++c)
+        {
+            double lo = h.base[0][c], hi = h.base[0][c];
+            for (int i = 1; i < 6; ++i)
+            {
+                lo = std::min(lo, h.base[i][c]);
+                hi = std::max(hi, h.base[i][c]);
+            }
+            p.domain.pose[c] = {lo - reach, hi + reach};
+        }
+        p.domain.pose[3] = {0.0, M_PI};
+        p.domain.pose[4] = {-M_PI, M_PI};
+        p.domain.pose[5] = {-M_PI, M_PI};
+        if (const YAML::Node n = planning["domain"])
+        {
+            in.map(n, "'domain' (pose coordinate: [lo, hi])");
+            in.checkKeys(n, kPoseNames, "'domain'");
+            for (int c = 0; c < 6; ++c)
+                if (n[kPoseNames[c]])
+                    p.domain.pose[c] = in.range(n[kPoseNames[c]], "the range of '" + kPoseNames[c] + "'");
+        }
+        double shortest = 1e300, narrowest = 1e300;
+        for (int i = 0; i < 6; ++i)
+        {
+            shortest = std::min(shortest, h.lengthLimits[i].width());
+            narrowest = std::min(narrowest, h.forceLimits[i].width());
+        }
+        p.domain.lengthMargin = 0.01 * shortest;
+        p.domain.forceMargin = 0.01 * narrowest;
+        if (const YAML::Node n = planning["length_margin"])
+        {
+            p.domain.lengthMargin = positive(in, n, "'length_margin'");
+            if (!(2.0 * p.domain.lengthMargin < shortest))
+                in.fail(n, "expected 'length_margin' below half the narrowest length range");
+        }
+        if (const YAML::Node n = planning["force_margin"])
+        {
+            p.domain.forceMargin = positive(in, n, "'force_margin'");
+            if (!(2.0 * p.domain.forceMargin < narrowest))
+                in.fail(n, "expected 'force_margin' below half the narrowest force range");
+        }
+
+        // (6.14) and (6.15).
+        if (const YAML::Node n = planning["fixed"])
+            for (const auto &[index, value] : values(in, n, kPoseNames, "fixed"))
+                p.pose.fixed.emplace_back(index, value);
+        std::map<std::string, int> variables;
+        for (int c = 0; c < 6; ++c)
+            variables[kPoseNames[c]] = c;
+        if (const YAML::Node n = planning["pose_parameters"])
+        {
+            in.map(n, "'pose_parameters' (name: [lo, hi])");
+            for (const auto &kv : n)
+            {
+                const std::string name = in.identifier(kv.first, "a pose parameter name");
+                if (variables.count(name) || in.constants().count(name))
+                    in.fail(kv.first, "'" + name + "' is already a pose coordinate, a constant or a pose parameter");
+                variables[name] = 6 + static_cast<int>(p.pose.parameterNames.size());
+                p.pose.parameterNames.push_back(name);
+                p.pose.parameterRanges.push_back(in.range(kv.second, "the range of '" + name + "'"));
+            }
+        }
+        const YAML::Node equations = planning["pose_equations"];
+        if (equations)
+        {
+            in.sequence(equations, "'pose_equations'");
+            for (std::size_t i = 0; i < equations.size(); ++i)
+            {
+                const std::string text = in.string(equations[i], "a pose equation \"lhs = rhs\"");
+                p.pose.equations.push_back(
+                    in.expression(equations[i], text, variables, "pose equation " + std::to_string(i + 1), true));
+            }
+        }
+        const int k = static_cast<int>(p.pose.parameterNames.size());
+        const int rows = static_cast<int>(p.pose.fixed.size() + p.pose.equations.size());
+        if (rows > 6 + k - 1)
+            in.fail(equations ? equations : planning["fixed"],
+                    "the pose constraints leave no motion: " + std::to_string(rows) + " equations in " +
+                        std::to_string(6 + k) + " pose coordinates and parameters");
+
+        const YAML::Node costNode = planning["cost"];
+        if (costNode && costNode.IsMap())
+        {
+            in.checkKeys(costNode, {"sphere_arc"}, "'cost'");
+            const YAML::Node arc = in.require(costNode, "sphere_arc", "'cost'");
+            in.map(arc, "'sphere_arc' ({center: [x, y, z], radius: r_s})");
+            in.checkKeys(arc, {"center", "radius"}, "'sphere_arc'");
+            p.cost = HexapodCost::SphereArc;
+            p.sphereCentre = in.vector(in.require(arc, "center", "'sphere_arc'"), 3, "the sphere centre r_c");
+            p.sphereRadius = positive(in, in.require(arc, "radius", "'sphere_arc'"), "the sphere radius r_s");
+        }
+        else if (costNode)
+        {
+            const std::string cost = in.string(costNode, "'cost'");
+            if (cost == "euclidean")
+                p.cost = HexapodCost::Euclidean;
+            else if (cost == "so3_geodesic")
+                p.cost = HexapodCost::So3Geodesic;
+            else
+                in.fail(costNode, "unknown cost '" + cost +
+                                      "' (expected euclidean, so3_geodesic or {sphere_arc: {center: [x, y, z], radius: r}})");
+        }
+
+        if (const YAML::Node n = planning["planner"])
+            p.planner = in.string(n, "'planner'");
+        if (const YAML::Node n = planning["time_limit"])
+            p.timeLimit = positive(in, n, "'time_limit' (seconds)");
+        if (const YAML::Node n = planning["r"])
+            p.radius = positive(in, n, "'r'");
+        if (const YAML::Node n = planning["epsilon"])
+            p.epsilon = positive(in, n, "'epsilon'");
+        if (const YAML::Node n = planning["alpha"])
+        {
+            p.alpha = positive(in, n, "'alpha' (radians)");
+            if (!(p.alpha < M_PI / 2.0))
+                in.fail(n, "expected 'alpha' below pi/2");
+        }
+        if (const YAML::Node n = planning["delta"])
+            p.delta = positive(in, n, "'delta'");
+        if (const YAML::Node n = planning["max_charts"])
+        {
+            const long charts = in.integer(n, "'max_charts'");
+            if (charts < 2 || charts > 100000000)
+                in.fail(n, "expected 'max_charts' between 2 and 100000000");
+            p.maxCharts = static_cast<unsigned>(charts);
+        }
+        if (const YAML::Node n = planning["full_atlas"])
+            p.fullAtlas = in.boolean(n, "'full_atlas'");
+        if (const YAML::Node n = planning["space"])
+        {
+            p.space = in.string(n, "'space'");
+            if (p.space != "atlas" && p.space != "projected" && p.space != "tangent_bundle")
+                in.fail(n, "unknown space '" + p.space + "' (expected atlas, projected or tangent_bundle)");
+        }
+        if (const YAML::Node n = planning["parameters"])
+        {
+            in.map(n, "'parameters' (planner parameter: value)");
+            for (const auto &kv : n)
+            {
+                const std::string name = in.identifier(kv.first, "a planner parameter name");
+                if (!kv.second.IsScalar())
+                    in.fail(kv.second, "expected the value of planner parameter '" + name + "' as a scalar");
+                p.parameters.push_back({name, kv.second.Scalar(), kv.second.Mark().line + 1, kv.second.Mark().column + 1});
+            }
+        }
+
+        // The queries: completed by (6.14)–(6.15), then lifted to M and checked against D.
+        const state_spaces::WrenchFeasibleConstraint probe(h, p.pose, p.domain);
+        const std::vector<std::string> names = p.coordinateNames();
+        Eigen::VectorXd mid(6 + k);
+        for (int c = 0; c < 6; ++c)
+            mid[c] = p.domain.pose[c].mid();
+        for (int j = 0; j < k; ++j)
+            mid[6 + j] = p.pose.parameterRanges[j].mid();
+        for (const char *what : {"start", "goal"})
+        {
+            const YAML::Node node = in.require(planning, what, "'planning'");
+            Eigen::VectorXd seed = mid;
+            if (const YAML::Node s = planning[std::string(what) + "_seed"])
+                for (const auto &[index, value] : values(in, s, names, std::string(what) + "_seed"))
+                    seed[index] = value;
+            const std::map<int, double> given = values(in, node, names, what);
+            for (const auto &[index, value] : given)
+                seed[index] = value;
+            const Eigen::VectorXd u = completePose(in, node, p, given, seed, what);
+            const auto x = probe.lift(u.head<6>(), u.tail(k));
+            if (!x)
+            {
+                const mechanisms::WrenchFeasibilityCheck c = mechanisms::checkWrenchFeasibility(h, u.head<6>(), 0);
+                std::ostringstream message;
+                message << "the " << what << " pose is not wrench-feasible: "
+                        << (!c.lengthsInside ? "a leg length is out of its limits" : "the legs cannot balance the wrench "
+                                                                                      "ellipsoid within the force limits");
+                in.fail(node, message.str());
+            }
+            if (!probe.inDomain(*x))
+                in.fail(node, std::string("the ") + what + " lies outside the domain: a pose coordinate or parameter out of "
+                                                           "its range, or closer to a limit than 'length_margin' / 'force_margin'");
+            (std::string(what) == "start" ? p.start : p.goal) = u;
+        }
+        return p;
+    }
+
+    HexapodPlanningContext makeHexapodPlanningContext(const HexapodPlanningProblem &problem, ConstrainedSpaceType type)
+    {
+        namespace ob = ompl::base;
+        HexapodPlanningContext c;
+        c.constraint = std::make_shared<state_spaces::WrenchFeasibleConstraint>(problem.file.hexapod, problem.pose,
+                                                                                problem.domain);
+        const int k = static_cast<int>(problem.pose.parameterNames.size());
+        c.start = *c.constraint->lift(problem.start.head<6>(), problem.start.tail(k));
+        c.goal = *c.constraint->lift(problem.goal.head<6>(), problem.goal.tail(k));
+        c.constraint->project(c.start);
+        c.constraint->project(c.goal);
+
+        const auto ambient = c.constraint->createAmbientSpace();
+        std::shared_ptr<ob::ConstrainedStateSpace> space;
+        ob::SpaceInformationPtr si;
+        switch (type)
+        {
+            case ConstrainedSpaceType::Projected:
+                space = std::make_shared<ob::ProjectedStateSpace>(ambient, c.constraint);
+                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+                break;
+            case ConstrainedSpaceType::Atlas:
+                space = std::make_shared<ob::AtlasStateSpace>(ambient, c.constraint);
+                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+                break;
+            case ConstrainedSpaceType::TangentBundle:
+                space = std::make_shared<ob::TangentBundleStateSpace>(ambient, c.constraint);
+                si = std::make_shared<ob::TangentBundleSpaceInformation>(space);
+                break;
+        }
+        // OMPL 1.5 also passes delta to setStateValidityCheckingResolution(), a fraction of the
+        // extent that must stay below 1: lengths in mm need the cap (the atlas planners refine with
+        // their own delta).
+        space->setDelta(std::min(problem.delta, 0.5));
+        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
+        {
+            atlas->setRho(problem.radius);
+            atlas->setEpsilon(problem.epsilon);
+            atlas->setAlpha(problem.alpha);
+        }
+        space->setup();
+        c.setup = std::make_shared<ompl::geometric::SimpleSetup>(si);
+        const std::shared_ptr<const state_spaces::WrenchFeasibleConstraint> constraint = c.constraint;
+        c.setup->setStateValidityChecker([constraint](const ob::State *s) {
+            return constraint->inDomain(*s->as<ob::ConstrainedStateSpace::StateType>());
+        });
+        ob::ScopedState<> s(space), g(space);
+        s->as<ob::ConstrainedStateSpace::StateType>()->copy(c.start);
+        g->as<ob::ConstrainedStateSpace::StateType>()->copy(c.goal);
+        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
+        {
+            atlas->anchorChart(s.get());
+            atlas->anchorChart(g.get());
+        }
+        c.setup->setStartAndGoalStates(s, g);
+        return c;
+    }
+
+    TransitionCost hexapodTransitionCost(const HexapodPlanningProblem &problem)
+    {
+        switch (problem.cost)
+        {
+            case HexapodCost::So3Geodesic:
+                return &so3GeodesicCost;
+            case HexapodCost::SphereArc:
+                return sphereArcCost(problem.sphereCentre, problem.sphereRadius);
+            case HexapodCost::Euclidean:
+                break;
+        }
+        return [](const Eigen::VectorXd &a, const Eigen::VectorXd &b) { return (a - b).norm(); };
+    }
+
+    void configureHexapodPlanner(ompl::base::Planner &planner, const HexapodPlanningProblem &problem)
+    {
+        if (auto *atlas = dynamic_cast<AtlasPlanner *>(&planner))
+        {
+            atlas->setRadius(problem.radius);
+            atlas->setEpsilon(problem.epsilon);
+            atlas->setAlpha(problem.alpha);
+            atlas->setDelta(problem.delta);
+            atlas->setMaxCharts(problem.maxCharts);
+            atlas->setFullAtlas(problem.fullAtlas);
+            atlas->setTransitionCost(hexapodTransitionCost(problem));
+        }
+        setPlannerParameters(planner, problem.parameters, problem.file.path);
+    }
+}
