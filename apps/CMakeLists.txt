@@ -5,6 +5,7 @@ add_executable(singularis
   src/OutputFile.cpp
   src/InterruptWatcher.cpp
   src/PlanCommand.cpp
+  src/HexapodPlanCommand.cpp
   src/SingularitiesCommand.cpp
   src/DemoCommand.cpp
   src/BenchmarkCommand.cpp

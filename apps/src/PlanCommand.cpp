@@ -17,9 +17,11 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "Commands.h"
+#include "HexapodPlanCommand.h"
 #include "InterruptWatcher.h"
 #include "OutputFile.h"
 #include "singularis/benchmarking/Experiment.h"
+#include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/planners/AtlasPlanner.h"
 #include "singularis/plugins/PluginRegistry.h"
@@ -483,6 +485,22 @@ namespace singularis::apps
 
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::RNG::setSeed(vm["seed"].as<unsigned>());  // before any planner draws a number
+        if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))
+        {
+            if (vm.count("svg"))
+                throw UsageError{std::string("--svg is not available for hexapod problems\n") + usage};
+            try
+            {
+                return planHexapod(vm["file"].as<std::string>(),
+                                   vm.count("planner") ? std::optional(vm["planner"].as<std::string>()) : std::nullopt,
+                                   vm.count("time-limit") ? std::optional(vm["time-limit"].as<double>()) : std::nullopt,
+                                   vm["out"].as<std::string>());
+            }
+            catch (const UsageError &e)
+            {
+                throw UsageError{e.message + "\n" + usage};
+            }
+        }
         const planners::PlanningProblem problem = planners::loadPlanningProblem(vm["file"].as<std::string>());
         const std::string plannerName = vm.count("planner") ? vm["planner"].as<std::string>() : problem.planner;
         const double timeLimit = vm.count("time-limit") ? vm["time-limit"].as<double>() : problem.timeLimit;

@@ -245,3 +245,37 @@ TEST(PlanCli, CtrlCStopsThePlannerAndStillWritesThePathFile)
     EXPECT_TRUE(j["interrupted"].get<bool>());
     EXPECT_LT(j["time_s"].get<double>(), 60.0);
 }
+
+TEST(PlanCli, HexacraneSphereTaskIsSolvedAndEveryStateVerified)  // Sect. 6.4.2
+{
+    const std::string out = scratch("hexacrane.json");
+    const CliRun r = runCli("plan " + singularis::test::modelPath("hexacrane-sphere") + " --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "solved");
+    EXPECT_EQ(j["planner"], "atlas_gbf");
+    ASSERT_GT(j["states"].size(), 10u);
+    EXPECT_EQ(j["verification"]["feasible_states"].get<std::size_t>(), j["states"].size());
+    EXPECT_EQ(j["det_J_sign_changes"], 0);
+    EXPECT_LT(j["residual_max"].get<double>(), 1e-8);
+    for (const char *name : {"x", "y", "z", "phi", "theta", "sigma", "w1", "w2"})
+        EXPECT_TRUE(j["states"][0].contains(name)) << name;
+    EXPECT_NEAR(j["states"][0]["w1"].get<double>(), 0.55, 1e-9);
+    EXPECT_NEAR(j["states"].back()["w1"].get<double>(), 2.63, 1e-6);
+    // The arc cost (6.20) of the path is at least the great circle from q2 to q3.
+    const double c = std::sin(0.75) * std::sin(0.75) * std::cos(2.08) + std::cos(0.75) * std::cos(0.75);
+    EXPECT_GT(j["cost"].get<double>(), 130 * std::acos(c));
+}
+
+TEST(PlanCli, HexapodPlanningKeysAreValidated)
+{
+    const std::string bad = scratch("hexacrane-bad.yaml");
+    std::string text = readText(singularis::test::modelPath("hexacrane-sphere"));
+    const std::string from = "cost: {sphere_arc:", to = "cost: {sphere_ark:";
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(bad) << text;
+    const CliRun r = runCli("plan " + bad + " --out " + scratch("unused.json"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(bad + ":"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unknown key 'sphere_ark'"), std::string::npos) << r.err;
+}

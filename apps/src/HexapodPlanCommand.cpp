@@ -1,0 +1,136 @@
+#include "HexapodPlanCommand.h"
+
+#include <iostream>
+
+#include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
+
+#include "Commands.h"
+#include "InterruptWatcher.h"
+#include "OutputFile.h"
+#include "singularis/benchmarking/Experiment.h"
+#include "singularis/mechanisms/WrenchFeasibility.h"
+#include "singularis/planners/HexapodPlanning.h"
+#include "singularis/plugins/PluginRegistry.h"
+
+namespace singularis::apps
+{
+    namespace
+    {
+        planners::ConstrainedSpaceType spaceType(const std::string &name)
+        {
+            if (name == "atlas")
+                return planners::ConstrainedSpaceType::Atlas;
+            if (name == "tangent_bundle")
+                return planners::ConstrainedSpaceType::TangentBundle;
+            return planners::ConstrainedSpaceType::Projected;
+        }
+    }
+
+    int planHexapod(const std::string &file, const std::optional<std::string> &plannerOption,
+                    const std::optional<double> &timeOption, const std::string &out)
+    {
+        const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(file);
+        const std::string plannerName = plannerOption.value_or(problem.planner);
+        const double timeLimit = timeOption.value_or(problem.timeLimit);
+        const std::string registered = plannerName.rfind("ompl:", 0) == 0 ? plannerName.substr(5) : plannerName;
+        const plugins::PluginRegistry registry = plugins::builtinPlugins();
+        if (!registry.planners().has(registered))
+            throw UsageError{"unknown planner '" + plannerName + "'"};
+        const bool ours = benchmarking::ownsItsAtlas(registered);
+
+        planners::HexapodPlanningContext context =
+            planners::makeHexapodPlanningContext(problem, spaceType(ours ? "projected" : problem.space));
+        const ompl::base::PlannerPtr planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
+        planners::configureHexapodPlanner(*planner, problem);
+        context.setup->setPlanner(planner);
+        context.setup->setup();
+        std::cerr << "plan: " << problem.file.name << " with " << plannerName << " (manifold dimension "
+                  << context.constraint->getManifoldDimension() << " in R^" << context.constraint->getAmbientDimension()
+                  << "), time limit " << timeLimit << " s\n";
+
+        const InterruptWatcher watcher;
+        const std::atomic<bool> &interrupt = watcher.flag();
+        const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
+            ompl::base::timedPlannerTerminationCondition(timeLimit),
+            ompl::base::PlannerTerminationCondition([&interrupt] { return interrupt.load(); }));
+        const ompl::base::PlannerStatus status = context.setup->solve(ptc);
+        const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(planner.get());
+
+        nlohmann::json json;
+        std::vector<Eigen::VectorXd> states;
+        if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+        {
+            json["status"] = "solved";
+            ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
+            if (!ours)
+                path.interpolate();
+            for (const ompl::base::State *s : path.getStates())
+                states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+        }
+        else
+            json["status"] = atlasPlanner && atlasPlanner->noPathProved() ? "no_path" : "timeout";
+        const bool interrupted = interrupt.load() && json["status"] == "timeout";
+        json["planner"] = plannerName;
+        json["mechanism"] = problem.file.name;
+
+        // Every state re-checked independently of the constraint (Sect. 6.1): lengths, 500
+        // wrenches of the ellipsoid's surface solved by J f = w, det J in F1.
+        const std::vector<std::string> names = problem.coordinateNames();
+        const planners::TransitionCost cost = planners::hexapodTransitionCost(problem);
+        json["states"] = nlohmann::json::array();
+        json["det_J"] = nlohmann::json::array();
+        Eigen::VectorXd F(context.constraint->getCoDimension());
+        double residual = 0.0, length = 0.0, costLength = 0.0, lengthMargin = 1e300, forceMargin = 1e300;
+        double fMin = 1e300, fMax = -1e300, previous = 0.0;
+        int feasible = 0, signChanges = 0;
+        for (std::size_t k = 0; k < states.size(); ++k)
+        {
+            const Eigen::VectorXd &x = states[k];
+            nlohmann::json state = nlohmann::json::object();
+            for (int c = 0; c < 6; ++c)
+                state[names[c]] = jsonNumber(x[c]);
+            for (std::size_t j = 6; j < names.size(); ++j)
+                state[names[j]] = jsonNumber(x[state_spaces::WrenchFeasibleConstraint::kOmega + static_cast<int>(j) - 6]);
+            json["states"].push_back(state);
+            const mechanisms::WrenchFeasibilityCheck check =
+                mechanisms::checkWrenchFeasibility(problem.file.hexapod, x.head<6>(), 500);
+            json["det_J"].push_back(jsonNumber(check.detJ));
+            if (k > 0 && check.detJ * previous < 0.0)
+                ++signChanges;
+            previous = check.detJ;
+            feasible += check.feasible() ? 1 : 0;
+            lengthMargin = std::min(lengthMargin, check.minLengthMargin);
+            forceMargin = std::min(forceMargin, check.minForceMargin);
+            fMin = std::min(fMin, check.minForces.minCoeff());
+            fMax = std::max(fMax, check.maxForces.maxCoeff());
+            context.constraint->function(x, F);
+            residual = std::max(residual, F.lpNorm<Eigen::Infinity>());
+            if (k > 0)
+            {
+                length += (x - states[k - 1]).norm();
+                costLength += cost(states[k - 1], x);
+            }
+        }
+        const bool any = !states.empty();
+        json["det_J_sign_changes"] = signChanges;
+        json["residual_max"] = any ? jsonNumber(residual) : nlohmann::json(nullptr);
+        json["length"] = any ? jsonNumber(length) : nlohmann::json(nullptr);
+        json["cost"] = any ? jsonNumber(costLength) : nlohmann::json(nullptr);
+        json["verification"] = {{"wrenches_per_state", 500},
+                                {"feasible_states", feasible},
+                                {"min_length_margin", any ? jsonNumber(lengthMargin) : nlohmann::json(nullptr)},
+                                {"min_force_margin", any ? jsonNumber(forceMargin) : nlohmann::json(nullptr)},
+                                {"force_range", any ? nlohmann::json::array({jsonNumber(fMin), jsonNumber(fMax)})
+                                                    : nlohmann::json(nullptr)}};
+        json["charts"] = atlasPlanner && atlasPlanner->atlas() ? atlasPlanner->atlas()->chartCount() : 0;
+        json["time_s"] = context.setup->getLastPlanComputationTime();
+        json["interrupted"] = interrupted;
+        writeAtomically(out, json.dump(2) + "\n");
+        std::cerr << "plan: " << json["status"].get<std::string>() << " in " << json["time_s"].get<double>() << " s, "
+                  << json["charts"].get<std::size_t>() << " charts";
+        if (any)
+            std::cerr << ", " << states.size() << " states, " << feasible << " verified wrench-feasible";
+        std::cerr << "\n";
+        return interrupted ? 130 : json["status"] == "timeout" ? 1 : 0;
+    }
+}
