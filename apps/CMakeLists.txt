@@ -6,6 +6,7 @@ add_executable(singularis
   src/InterruptWatcher.cpp
   src/PlanCommand.cpp
   src/HexapodPlanCommand.cpp
+  src/WrenchSliceCommand.cpp
   src/SingularitiesCommand.cpp
   src/DemoCommand.cpp
   src/BenchmarkCommand.cpp

@@ -19,6 +19,7 @@ namespace
         "  benchmark CONFIG.cfg|CONFIG.yaml [--plugin-dir DIR] [--run-count N] [--time-limit T]  planners through OMPL's Benchmark (.log)\n"
         "  competition PROBLEM_DIR --planners P[@SPACE],... --out DIR [...]  problems x planners, resumable\n"
         "  validity FILE.yaml [--coords n=v,...]    the file's validity checkers (collisions, box sets) at a configuration\n"
+        "  wrench-slice HEXAPOD.yaml --axes A,B --range lo:hi,lo:hi --fix n=v,... --svg F  a slice as in Fig. 6.7\n"
         "  demo [--problem PROBLEM.yaml] [--out-dir DIR]  a singularity set, a path around it, an SVG of both\n";
 }
 
@@ -34,6 +35,7 @@ int main(int argc, char **argv)
         {"benchmark", &benchmarkCommand},
         {"competition", &competitionCommand},
         {"validity", &validityCommand},
+        {"wrench-slice", &wrenchSliceCommand},
     };
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
     {

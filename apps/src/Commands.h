@@ -34,6 +34,10 @@ namespace singularis::apps
         one configuration, as JSON (ValidityCommand.cpp). */
     int validityCommand(const std::vector<std::string> &args);
 
+    /** `singularis wrench-slice HEXAPOD.yaml --axes A,B --range lo:hi,lo:hi --fix n=v,... --svg F`: a 2-D
+        slice of the wrench-feasible C-space as in Fig. 6.7 (WrenchSliceCommand.cpp). */
+    int wrenchSliceCommand(const std::vector<std::string> &args);
+
     /** `singularis demo [--problem PROBLEM.yaml] [...]`: the watched singularity set of a planning
         problem (bundled: the sinusoid of Sect. 5.4), a path around it, and an SVG of both (DemoCommand.cpp). */
     int demoCommand(const std::vector<std::string> &args);

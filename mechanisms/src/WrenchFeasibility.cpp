@@ -55,4 +55,29 @@ namespace singularis::mechanisms
         c.forcesInside = std::isfinite(c.minForceMargin) && c.minForceMargin > 0.0 && c.detJ != 0.0;
         return c;
     }
+
+    WrenchFeasibilityClass classifyPose(const Hexapod &hexapod, const Vector6d &pose, double &detJ)
+    {
+        const Eigen::Matrix<double, 3, 6> legs = hexapod.legVectors(pose);
+        const Eigen::PartialPivLU<Matrix6d> lu(hexapod.jacobian(pose));
+        detJ = lu.determinant();
+        for (int i = 0; i < 6; ++i)
+        {
+            const double d = legs.col(i).norm();
+            if (!(d > hexapod.lengthLimits[i].lo && d < hexapod.lengthLimits[i].hi))
+                return WrenchFeasibilityClass::LengthViolated;
+        }
+        if (detJ == 0.0)
+            return WrenchFeasibilityClass::ForceViolated;
+        const Vector6d f0 = lu.solve(hexapod.baseWrenchCenter(pose));
+        const Matrix6d Jinv = lu.inverse();
+        const Matrix6d Binv = Jinv * hexapod.baseWrenchShape(pose).inverse() * Jinv.transpose();
+        for (int i = 0; i < 6; ++i)
+        {
+            const double v = std::sqrt(Binv(i, i));  // (6.8)–(6.9)
+            if (!(f0[i] - v > hexapod.forceLimits[i].lo && f0[i] + v < hexapod.forceLimits[i].hi))
+                return WrenchFeasibilityClass::ForceViolated;
+        }
+        return WrenchFeasibilityClass::Feasible;
+    }
 }

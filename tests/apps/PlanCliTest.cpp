@@ -279,3 +279,22 @@ TEST(PlanCli, HexapodPlanningKeysAreValidated)
     EXPECT_NE(r.err.find(bad + ":"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("unknown key 'sphere_ark'"), std::string::npos) << r.err;
 }
+
+TEST(PlanCli, WrenchSliceMapsTheThreeRegions)  // Fig. 6.7
+{
+    const std::string svg = scratch("slice.svg");
+    const CliRun r = runCli("wrench-slice " + singularis::test::modelPath("hexacrane-sphere") +
+                            " --axes x,z --range -300:300,150:550 --fix y=0,phi=0,theta=0.35,sigma=0 --resolution 60 --svg " + svg);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["cells"], 3600);
+    EXPECT_EQ(j["feasible"].get<int>() + j["length_violated"].get<int>() + j["force_violated"].get<int>(), 3600);
+    EXPECT_GT(j["feasible"].get<int>(), 0);
+    EXPECT_GT(j["length_violated"].get<int>(), 0);
+    EXPECT_GT(j["force_violated"].get<int>(), 0);
+    EXPECT_NE(readText(svg).find("#41ab5d"), std::string::npos);
+    const CliRun bad = runCli("wrench-slice " + singularis::test::modelPath("hexacrane-sphere") +
+                              " --axes x,z --range -300:300,150:550 --fix y=0 --svg " + svg);
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--fix must give"), std::string::npos) << bad.err;
+}

@@ -179,3 +179,21 @@ INSTANTIATE_TEST_SUITE_P(Files, BadHexapodInput,
                                            BadHexapod{"hexapod-com-missing.yaml", 12, 11, "needs 'com"},
                                            BadHexapod{"hexapod-unknown-frame.yaml", 12, 66, "unknown wrench frame"},
                                            BadHexapod{"hexapod-unknown-key.yaml", 13, 3, "unknown key 'orientaton'"}));
+
+TEST(WrenchFeasibility, ExactClassificationAgreesWithTheSampledCheck)  // Fig. 6.7's colours
+{
+    const Hexapod h = loadHexapodFile(kHexacrane).hexapod;
+    double det = 0.0;
+    for (const auto &[w1, w2] : {std::pair{0.55, 0.75}, std::pair{1.0, 0.75}, std::pair{2.63, 0.75}, std::pair{0.55, M_PI / 2}})
+    {
+        const Vector6d pose = spherePose(w1, w2);
+        const WrenchFeasibilityCheck c = checkWrenchFeasibility(h, pose);
+        const WrenchFeasibilityClass k = classifyPose(h, pose, det);
+        EXPECT_EQ(k == WrenchFeasibilityClass::Feasible, c.feasible()) << w1 << " " << w2;
+        EXPECT_NEAR(det, c.detJ, 1e-9 * std::abs(det));
+    }
+    Vector6d far = spherePose(0.55, 0.75);
+    far[2] = 0.0;  // far below the base: cables longer than 600 mm
+    EXPECT_EQ(classifyPose(h, far, det), WrenchFeasibilityClass::LengthViolated);
+    EXPECT_EQ(classifyPose(h, spherePose(1.0, 0.75), det), WrenchFeasibilityClass::ForceViolated);
+}

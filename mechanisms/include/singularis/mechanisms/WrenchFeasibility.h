@@ -28,4 +28,17 @@ namespace singularis::mechanisms
         given `seed`. */
     WrenchFeasibilityCheck checkWrenchFeasibility(const Hexapod &hexapod, const Vector6d &pose, int samples = 500,
                                                   unsigned seed = 1);
+
+    /** Which constraint of the wrench-feasible C-space a pose violates (Fig. 6.7). */
+    enum class WrenchFeasibilityClass
+    {
+        Feasible,
+        LengthViolated,  ///< a leg length is out of its limits (6.3)
+        ForceViolated    ///< lengths inside, but some wrench of K needs forces out of D
+    };
+
+    /** The exact classification of a pose: the lengths, then the range of each f_i over the force
+        ellipsoid, f0_i ± sqrt((B⁻¹)_ii) with J f0 = w0 and B = Jᵀ E J in F1 (Sect. 6.1). `detJ`
+        receives det J in F1. */
+    WrenchFeasibilityClass classifyPose(const Hexapod &hexapod, const Vector6d &pose, double &detJ);
 }
