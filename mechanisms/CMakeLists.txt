@@ -1,3 +1,4 @@
+find_package(assimp REQUIRED)  # mesh shapes of the geometry section
 add_library(singularis_mechanisms
   src/InputError.cpp
   src/Mechanism.cpp
@@ -16,6 +17,7 @@ add_library(singularis_mechanisms
   src/Hexapod.cpp
   src/HexapodFile.cpp
   src/WrenchFeasibility.cpp
+  src/TriangleMesh.cpp
 )
 target_include_directories(singularis_mechanisms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(singularis_mechanisms PUBLIC singularis_solver yaml-cpp)
+target_link_libraries(singularis_mechanisms PUBLIC singularis_solver yaml-cpp PRIVATE assimp::assimp)

@@ -11,7 +11,7 @@ shift || true
 packages=(
   build-essential cmake pkg-config
   libompl-dev ompl-demos libode-dev
-  libeigen3-dev libfcl-dev libyaml-cpp-dev python3-matplotlib
+  libeigen3-dev libfcl-dev libassimp-dev libyaml-cpp-dev python3-matplotlib
   libboost-dev libboost-program-options-dev libboost-filesystem-dev libboost-serialization-dev libboost-system-dev
   coinor-libclp-dev libnanoflann-dev nlohmann-json3-dev
   googletest libgtest-dev libbenchmark-dev

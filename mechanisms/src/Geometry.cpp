@@ -1,6 +1,8 @@
 #include "singularis/mechanisms/Geometry.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <stdexcept>
 
 #include "singularis/mechanisms/JointFormulation.h"
 #include "singularis/mechanisms/YamlReader.h"
@@ -43,9 +45,22 @@ namespace singularis::mechanisms
         }
 
         /** One shape; `extra` keys (an obstacle's name) are allowed besides the shape's own. */
-        Shape readShape(const YamlReader &in, const YAML::Node &node, bool planar, const std::vector<std::string> &extra)
+        /** A mesh's `scale`: one factor for the three axes or one per axis (default 1). */
+        Eigen::Vector3d readScale(const YamlReader &in, const YAML::Node &node)
         {
-            in.map(node, "a shape ({shape: box|cylinder|capsule|sphere, ..., pose: {...}})");
+            if (!node)
+                return Eigen::Vector3d::Ones();
+            const Eigen::Vector3d scale = node.IsSequence() ? in.vector(node, 3, "'scale' ([sx, sy, sz] or one factor)")
+                                                            : Eigen::Vector3d::Constant(in.number(node, "'scale'"));
+            if (!(scale.minCoeff() > 0.0))
+                in.fail(node, "expected 'scale' as positive factors");
+            return scale;
+        }
+
+        Shape readShape(const YamlReader &in, const YAML::Node &node, bool planar, const std::vector<std::string> &extra,
+                        const std::filesystem::path &folder)
+        {
+            in.map(node, "a shape ({shape: box|cylinder|capsule|sphere|mesh, ..., pose: {...}})");
             const YAML::Node typeNode = in.require(node, "shape", "a shape");
             const std::string type = in.string(typeNode, "'shape'");
             std::vector<std::string> keys = extra;
@@ -77,8 +92,25 @@ namespace singularis::mechanisms
                 in.checkKeys(node, keys, "a sphere");
                 s.radius = positive(in, in.require(node, "radius", "a sphere"), "'radius'");
             }
+            else if (type == "mesh")
+            {
+                s.type = Shape::Type::Mesh;
+                keys.insert(keys.end(), {"file", "scale"});
+                in.checkKeys(node, keys, "a mesh");
+                const YAML::Node file = in.require(node, "file", "a mesh");
+                const std::filesystem::path path = folder / in.string(file, "'file' (a mesh file)");
+                const Eigen::Vector3d scale = readScale(in, node["scale"]);
+                try
+                {
+                    s.mesh = std::make_shared<const TriangleMesh>(loadTriangleMesh(path.string(), scale));
+                }
+                catch (const std::runtime_error &e)
+                {
+                    in.fail(file, "cannot read the mesh '" + path.string() + "': " + e.what());
+                }
+            }
             else
-                in.fail(typeNode, "unknown shape '" + type + "' (expected box, cylinder, capsule or sphere)");
+                in.fail(typeNode, "unknown shape '" + type + "' (expected box, cylinder, capsule, sphere or mesh)");
             s.pose = readPose(in, node["pose"], planar);
             return s;
         }
@@ -108,6 +140,7 @@ namespace singularis::mechanisms
     {
         MechanismGeometry g;
         const YAML::Node &root = file.root;
+        const std::filesystem::path folder = std::filesystem::path(file.path).parent_path();
         YamlReader in(file.path);
         in.readConstants(root["constants"]);
         const auto *joint = dynamic_cast<const JointFormulation *>(file.formulation.get());
@@ -129,7 +162,7 @@ namespace singularis::mechanisms
                 const int l = link(in, kv.first, m, "the link");
                 in.sequence(kv.second, "the shapes of link '" + m.links[l] + "'");
                 for (const auto &shape : kv.second)
-                    g.links[l].push_back(readShape(in, shape, m.planar, {}));
+                    g.links[l].push_back(readShape(in, shape, m.planar, {}, folder));
             }
         }
         if (const YAML::Node world = root["world"])
@@ -147,7 +180,7 @@ namespace singularis::mechanisms
                         in.fail(o["name"], "obstacle name '" + name + "' is already used");
                 if (m.linkIndex(name) >= 0)
                     in.fail(o["name"], "obstacle name '" + name + "' is the name of a link");
-                g.obstacles.push_back({name, readShape(in, o, m.planar, {"name"})});
+                g.obstacles.push_back({name, readShape(in, o, m.planar, {"name"}, folder)});
             }
         }
         for (const Joint &j : m.joints)

@@ -4,10 +4,12 @@
 #include <limits>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -33,6 +35,19 @@ namespace singularis::state_spaces
                     return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
                 case Type::Capsule:
                     return std::make_shared<fcl::Capsuled>(s.radius, s.length);
+                case Type::Mesh:
+                {
+                    // OBBRSS: FCL's bounding volume for both collision and distance with meshes.
+                    auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+                    model->beginModel(static_cast<int>(s.mesh->triangles.size()), static_cast<int>(s.mesh->vertices.size()));
+                    std::vector<fcl::Triangle> triangles;
+                    triangles.reserve(s.mesh->triangles.size());
+                    for (const Eigen::Vector3i &t : s.mesh->triangles)
+                        triangles.emplace_back(t[0], t[1], t[2]);
+                    model->addSubModel(s.mesh->vertices, triangles);
+                    model->endModel();
+                    return model;
+                }
                 case Type::Sphere:
                     break;
             }

@@ -1,4 +1,6 @@
 // FCL collision queries of a mechanism's solids (issue 7): self-collision, distances, allowed pairs.
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "../mechanisms/TestModels.h"
@@ -94,4 +96,45 @@ TEST(CollisionModel, DistanceAtTheStartMatchesAnIndependentQuery)
     EXPECT_TRUE(independent.collisions.empty());
     EXPECT_GT(report.minDistance, 0.0);
     EXPECT_NEAR(report.minDistance, independent.minDistance, 1e-6);
+}
+
+TEST(CollisionModel, AMeshCollidesAndMeasuresDistanceAsThePrimitiveItTriangulates)
+{
+    // The post as a box primitive, then as a unit-cube mesh scaled to the same box, moved over a
+    // grid around the mechanism at its start configuration: the same verdict at every position,
+    // and the same clearance where both are free (to the tolerance of FCL's GJK between primitives, about 1e-5).
+    const std::string cube = testing::TempDir() + "/collision_test_cube.obj";
+    std::ofstream(cube) << "v -0.5 -0.5 -0.5\nv 0.5 -0.5 -0.5\nv 0.5 0.5 -0.5\nv -0.5 0.5 -0.5\n"
+                           "v -0.5 -0.5 0.5\nv 0.5 -0.5 0.5\nv 0.5 0.5 0.5\nv -0.5 0.5 0.5\n"
+                           "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+    mechanisms::MechanismFile file = test::loadModel("three-rrr-obstacle");
+    const mechanisms::Configuration c = mechanisms::solveConfiguration(
+        *file.formulation, {{"out.x", 0.4}, {"out.y", 0.6}, {"out.theta", 0.0}}, file.seed);
+    ASSERT_TRUE(c.converged);
+    int colliding = 0, free = 0;
+    for (double x = -0.4; x <= 2.4; x += 0.2)
+        for (double y = -0.4; y <= 2.4; y += 0.2)
+        {
+            const std::string at = "pose: {xyz: [" + std::to_string(x) + ", " + std::to_string(y) + ", 0]}";
+            file.root["world"] = YAML::Load("{obstacles: [{name: post, shape: box, size: [0.16, 0.16, 1.0], " + at + "}]}");
+            const auto primitive = model(file);
+            file.root["world"] = YAML::Load("{obstacles: [{name: post, shape: mesh, file: " + cube +
+                                            ", scale: [0.16, 0.16, 1.0], " + at + "}]}");
+            const auto mesh = model(file);
+            const bool hit = primitive.inCollision(c.q);
+            ASSERT_EQ(mesh.inCollision(c.q), hit) << "post at " << x << ", " << y;
+            EXPECT_EQ(mesh.check(c.q, false).collisions, primitive.check(c.q, false).collisions);
+            if (hit)
+            {
+                ++colliding;
+                EXPECT_LE(mesh.minDistance(c.q), 0.0);
+            }
+            else
+            {
+                ++free;
+                EXPECT_NEAR(mesh.minDistance(c.q), primitive.minDistance(c.q), 5e-5) << "post at " << x << ", " << y;
+            }
+        }
+    EXPECT_GT(colliding, 5);
+    EXPECT_GT(free, 50);
 }

@@ -72,6 +72,25 @@ TEST(Geometry, ReadsShapesPosesObstaclesAndIgnoredPairs)
     EXPECT_FALSE(g.empty());
 }
 
+TEST(Geometry, ReadsAScaledMeshRelativeToTheFile)
+{
+    std::ofstream(testing::TempDir() + "/geometry_test_square.obj") << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+    const mechanisms::MechanismGeometry g =
+        load("geometry:\n  a: [{shape: mesh, file: geometry_test_square.obj, scale: [2, 3, 1]}]\n");
+    ASSERT_EQ(g.links[1].size(), 1u);
+    const mechanisms::Shape &s = g.links[1][0];
+    ASSERT_EQ(s.type, mechanisms::Shape::Type::Mesh);
+    ASSERT_NE(s.mesh, nullptr);
+    EXPECT_EQ(s.mesh->triangles.size(), 2u);  // the quad, triangulated
+    ASSERT_EQ(s.mesh->vertices.size(), 4u);
+    Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1.0);
+    for (const Eigen::Vector3d &v : s.mesh->vertices)
+        hi = hi.cwiseMax(v);
+    EXPECT_NEAR((hi - Eigen::Vector3d(2, 3, 0)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(errorAt("geometry:\n  a: [{shape: mesh, file: geometry_test_square.obj, scale: [2, 0, 1]}]\n"),
+              std::make_pair(9, 60));
+}
+
 TEST(Geometry, NonAdjacentPairsAreChecked)
 {
     const mechanisms::MechanismGeometry g = load("geometry:\n  b: [{shape: sphere, radius: 0.2}]\n");
@@ -90,4 +109,5 @@ TEST(Geometry, BadInputNamesLineAndColumn)
     EXPECT_EQ(errorAt("allow_collision: [[a, a]]\n"), std::make_pair(8, 19));
     EXPECT_EQ(errorAt("world: {obstacles: [{name: a, shape: sphere, radius: 1}]}\n"), std::make_pair(8, 28));
     EXPECT_EQ(errorAt("world: {walls: []}\n"), std::make_pair(8, 9));
+    EXPECT_EQ(errorAt("geometry:\n  a: [{shape: mesh, file: no-such-mesh.stl}]\n"), std::make_pair(9, 27));
 }

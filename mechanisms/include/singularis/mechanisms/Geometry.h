@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -7,13 +8,14 @@
 #include <Eigen/Geometry>
 
 #include "singularis/mechanisms/MechanismFile.h"
+#include "singularis/mechanisms/TriangleMesh.h"
 
 namespace singularis::mechanisms
 {
     /** A solid primitive with its pose in a frame (a link frame, or F_1 for an obstacle).
 
         Box: `size` holds the three full sides; cylinder and capsule: `radius` and `length` along
-        the local z axis, centred; sphere: `radius`. */
+        the local z axis, centred; sphere: `radius`; mesh: the triangles of a file, scaled. */
     struct Shape
     {
         enum class Type
@@ -21,12 +23,14 @@ namespace singularis::mechanisms
             Box,
             Cylinder,
             Capsule,
-            Sphere
+            Sphere,
+            Mesh
         };
         Type type = Type::Box;
         Eigen::Vector3d size = Eigen::Vector3d::Zero();
         double radius = 0.0;
         double length = 0.0;
+        std::shared_ptr<const TriangleMesh> mesh;  ///< Mesh only, in the shape frame
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     };
 
@@ -51,8 +55,9 @@ namespace singularis::mechanisms
 
     /** Reads the geometry sections of a loaded mechanism file. A shape pose is
         {xyz: [x, y, z], rpy: [roll, pitch, yaw]} (fixed-axis X-Y-Z angles), either key optional;
-        planar mechanisms may give xyz as [x, y], in the plane z = 0. Throws InputError
-        (file:line:column) for unknown keys or shapes, non-positive sizes, unknown links, or
+        planar mechanisms may give xyz as [x, y], in the plane z = 0. A mesh `file` is relative to
+        the mechanism file's folder, read by loadTriangleMesh. Throws InputError
+        (file:line:column) for unknown keys or shapes, non-positive sizes, unreadable meshes, unknown links, or
         geometry on an equation-form file. */
     MechanismGeometry loadGeometry(const MechanismFile &file);
 }
