@@ -7,6 +7,7 @@ add_library(singularis_planners
   src/AtlasPlanner.cpp
   src/AtlasAStar.cpp
   src/AtlasGBF.cpp
+  src/ClearancePenalty.cpp
   src/PlanningProblem.cpp
   src/PlanningContext.cpp
   src/HexapodCosts.cpp

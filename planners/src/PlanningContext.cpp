@@ -7,7 +7,9 @@
 #include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
 #include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
 
+#include "singularis/mechanisms/Geometry.h"
 #include "singularis/mechanisms/InputError.h"
+#include "singularis/mechanisms/JointFormulation.h"
 #include "singularis/planners/AtlasPlanner.h"
 #include "singularis/state_spaces/CSpaceConstraint.h"
 #include "singularis/state_spaces/DomainValidityChecker.h"
@@ -83,6 +85,15 @@ namespace singularis::planners
             atlas->setDelta(problem.delta);
             atlas->setMaxCharts(problem.maxCharts);
             atlas->setFullAtlas(problem.fullAtlas);
+            if (problem.clearancePenalty)
+            {
+                auto model = std::make_shared<const state_spaces::CollisionModel>(
+                    std::dynamic_pointer_cast<const mechanisms::JointFormulation>(problem.file.formulation),
+                    mechanisms::loadGeometry(problem.file));
+                atlas->setTransitionCost(
+                    clearancePenaltyCost(std::move(model), context.constraint->configurationDimension(), *problem.clearancePenalty));
+                atlas->setHeuristic([](const Eigen::VectorXd &x, const Eigen::VectorXd &goal) { return (goal - x).norm(); });
+            }
         }
         else if (const auto *space =
                      dynamic_cast<const ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get()))

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "singularis/mechanisms/Geometry.h"
 #include "singularis/mechanisms/InputError.h"
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/mechanisms/YamlReader.h"
@@ -85,7 +86,7 @@ namespace singularis::planners
         in.map(planning, "'planning'");
         in.checkKeys(planning,
                      {"start", "goal", "start_seed", "goal_seed", "fixed", "avoid", "b_max", "planner", "time_limit", "r",
-                      "epsilon", "alpha", "delta", "max_charts", "full_atlas", "space", "parameters", "plot"},
+                      "epsilon", "alpha", "delta", "max_charts", "full_atlas", "collision_penalty", "space", "parameters", "plot"},
                      "'planning'");
 
         const YAML::Node startNode = in.require(planning, "start", "'planning'");
@@ -148,6 +149,15 @@ namespace singularis::planners
         }
         if (const YAML::Node n = planning["full_atlas"])
             p.fullAtlas = in.boolean(n, "'full_atlas'");
+        if (const YAML::Node n = planning["collision_penalty"])
+        {
+            in.map(n, "'collision_penalty' ({weight: w, clearance: d0})");
+            in.checkKeys(n, {"weight", "clearance"}, "'collision_penalty'");
+            p.clearancePenalty = ClearancePenalty{positive(in, in.require(n, "weight", "'collision_penalty'"), "'weight'"),
+                                                  positive(in, in.require(n, "clearance", "'collision_penalty'"), "'clearance'")};
+            if (mechanisms::loadGeometry(p.file).empty())
+                in.fail(n, "'collision_penalty' needs link 'geometry' or 'world: obstacles' in a joint-form mechanism");
+        }
         if (const YAML::Node n = planning["space"])
         {
             p.space = in.string(n, "'space'");

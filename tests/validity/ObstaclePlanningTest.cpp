@@ -1,11 +1,14 @@
 // Collision-aware planning on the 3-RRR (issue 7): the post of three-rrr-obstacle.yaml blocks the
 // straight motion; the atlas planner and OMPL's RRTConnect go around it, re-checked by an
 // independent FCL model at every densified state.
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
-#include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
 #include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -82,6 +85,16 @@ namespace
         return states;
     }
 
+    /** The smallest distance between checked bodies over the densified states (independent model). */
+    double smallestClearance(const planners::PlanningProblem &problem, const std::vector<Eigen::VectorXd> &dense)
+    {
+        const test::ThreeRrrSolids solids;
+        double clearance = INFINITY;
+        for (const Eigen::VectorXd &q : dense)
+            clearance = std::min(clearance, solids.check(test::namedCoordinates(*problem.file.formulation, q)).minDistance);
+        return clearance;
+    }
+
     void expectCollisionFree(const std::string &plannerName)
     {
         const planners::PlanningProblem problem = planners::loadPlanningProblem(test::modelPath("three-rrr-obstacle"));
@@ -112,4 +125,31 @@ TEST(ObstaclePlanning, AtlasAStarPathIsCollisionFree)
 TEST(ObstaclePlanning, RRTConnectPathIsCollisionFree)
 {
     expectCollisionFree("RRTConnect");
+}
+
+TEST(ObstaclePlanning, AClearancePenaltyKeepsTheAtlasPathFartherFromCollisions)
+{
+    // three-rrr-obstacle.yaml with `collision_penalty` in its planning section.
+    std::ifstream in(test::modelPath("three-rrr-obstacle"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const std::string plot = "  plot: [out.x, out.y]";
+    ASSERT_NE(yaml.find(plot), std::string::npos);
+    yaml.replace(yaml.find(plot), plot.size(), "  collision_penalty: {weight: 20, clearance: 0.2}\n" + plot);
+    const std::string path = testing::TempDir() + "/three-rrr-penalty.yaml";
+    std::ofstream(path) << yaml;
+    const planners::PlanningProblem penalised = planners::loadPlanningProblem(path);
+    ASSERT_TRUE(penalised.clearancePenalty.has_value());
+    EXPECT_DOUBLE_EQ(penalised.clearancePenalty->weight, 20.0);
+    const planners::PlanningProblem plain = planners::loadPlanningProblem(test::modelPath("three-rrr-obstacle"));
+
+    const auto plainDense = densify(plain, plan(plain, "atlas_astar"), 0.005);
+    const auto penalisedDense = densify(penalised, plan(penalised, "atlas_astar"), 0.005);
+    EXPECT_EQ(collidingStates(penalised, penalisedDense), 0);
+    const double before = smallestClearance(plain, plainDense), after = smallestClearance(penalised, penalisedDense);
+    RecordProperty("clearance_plain", std::to_string(before));
+    RecordProperty("clearance_penalised", std::to_string(after));
+    std::cout << "smallest clearance: " << before << " without the penalty, " << after << " with it\n";
+    EXPECT_GT(after, before + 0.02);
 }

@@ -39,8 +39,9 @@ namespace singularis::planners
         branch, and the start and goal (projected onto M; anchored on atlas spaces). */
     PlanningContext makePlanningContext(const PlanningProblem &problem, ConstrainedSpaceType type);
 
-    /** Sets the problem's parameters on a planner: r, epsilon, alpha, delta, max_charts and
-        full_atlas on the atlas planners, `range` = rho_s on OMPL planners over an atlas space
+    /** Sets the problem's parameters on a planner: r, epsilon, alpha, delta, max_charts,
+        full_atlas and the collision_penalty cost (clearancePenaltyCost, with the Euclidean
+        heuristic) on the atlas planners, `range` = rho_s on OMPL planners over an atlas space
         (as OMPL's demos do), then every `parameters:` entry by name. Throws
         mechanisms::InputError at the entry when the planner has no such parameter or rejects
         its value. */

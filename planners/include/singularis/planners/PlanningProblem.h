@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "singularis/mechanisms/MechanismFile.h"
+#include "singularis/planners/ClearancePenalty.h"
 #include "singularis/state_spaces/MechanismConstraint.h"
 
 namespace singularis::planners
@@ -57,6 +58,7 @@ namespace singularis::planners
         double delta = 0.05;                      ///< path resolution
         unsigned maxCharts = 1000000;
         bool fullAtlas = false;
+        std::optional<ClearancePenalty> clearancePenalty;  ///< `collision_penalty`: atlas planners' cost
         std::string space = "projected";          ///< OMPL planners: atlas | projected | tangent_bundle
         std::vector<PlannerParameter> parameters; ///< further planner parameters, by name
         std::vector<std::string> plot;            ///< two named coordinates for the SVG
@@ -68,7 +70,7 @@ namespace singularis::planners
         start and goal: the given coordinates and `fixed` are held, the rest found by Newton
         (mechanisms::solveConfiguration) from `start_seed` / `goal_seed` or the file's seed.
         Throws mechanisms::InputError (file:line:column) for every bad value, unknown keys, a
-        start or goal that does not converge, or a start outside |b| ≤ b_max. `overrides` replace
+        start or goal that does not converge, or a start outside |b| ≤ b_max, or a `collision_penalty` without geometry. `overrides` replace
         or add start and goal coordinates before the completion; an unknown name is an InputError
         where the override was written. */
     PlanningProblem loadPlanningProblem(const std::string &path, const QueryOverrides &overrides = {});
