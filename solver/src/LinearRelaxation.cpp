@@ -538,28 +538,53 @@ namespace singularis::solver
         bool changed = false;
         bool resolveDual = true;  // rows or bounds changed since the last solve
         int objective = -1;
-        for (int j : shrunk_)
+        const double *point = nullptr;  // the last LP point, null before the first optimum
+        while (true)
         {
-            for (const double sign : {1.0, -1.0})
+            // The next LP: the pending bound (LP1 of x_j: its lower bound, LP2: its upper bound)
+            // nearest, relative to the width, to the last LP point, so that the warm-started
+            // simplex has the shortest way to go; the first pending one before any optimum.
+            int j = -1;
+            double sign = 1.0;
+            double nearest = kInfinity;
+            for (int k : shrunk_)
             {
-                // LP1 (sign +1) minimises x_j, LP2 (sign −1) minimises −x_j.
-                char &skip = sign > 0.0 ? ws.skipLower[static_cast<std::size_t>(j)] : ws.skipUpper[static_cast<std::size_t>(j)];
-                if (skip)
-                    continue;
-                if (objective >= 0)
-                    ws.model.setObjectiveCoefficient(objective, 0.0);
-                ws.model.setObjectiveCoefficient(j, sign);
-                objective = j;
-                const Step step = solve(j, sign, resolveDual, box, ws);
-                if (step == Step::Empty)
-                    return Contraction::Empty;
-                if (step == Step::Doubtful)  // keep the box as it is now, stop relying on this model
-                    return changed ? Contraction::Contracted : Contraction::Unchanged;
-                changed = changed || step == Step::Tightened;
-                resolveDual = step == Step::Failed;
+                const auto kk = static_cast<std::size_t>(k);
+                const Interval &x = box[kk];
+                for (const double s : {1.0, -1.0})
+                {
+                    if (s > 0.0 ? ws.skipLower[kk] : ws.skipUpper[kk])
+                        continue;
+                    const double distance = point == nullptr ? 0.0 : (s > 0.0 ? point[k] - x.lo : x.hi - point[k]) / x.width();
+                    if (distance < nearest)
+                    {
+                        nearest = distance;
+                        j = k;
+                        sign = s;
+                    }
+                }
+                if (point == nullptr && j >= 0)
+                    break;
             }
-            // CUIK's progressive tightening: rebuild the rows of x_j once it has shrunk enough.
+            if (j < 0)
+                break;
             const auto jj = static_cast<std::size_t>(j);
+            // Solved once, whatever the outcome: a failed LP is not retried in this call.
+            (sign > 0.0 ? ws.skipLower[jj] : ws.skipUpper[jj]) = 1;
+            // LP1 (sign +1) minimises x_j, LP2 (sign −1) minimises −x_j.
+            if (objective >= 0)
+                ws.model.setObjectiveCoefficient(objective, 0.0);
+            ws.model.setObjectiveCoefficient(j, sign);
+            objective = j;
+            const Step step = solve(j, sign, resolveDual, box, ws);
+            if (step == Step::Empty)
+                return Contraction::Empty;
+            if (step == Step::Doubtful)  // keep the box as it is now, stop relying on this model
+                return changed ? Contraction::Contracted : Contraction::Unchanged;
+            changed = changed || step == Step::Tightened;
+            resolveDual = step == Step::Failed;
+            point = step == Step::Failed ? nullptr : ws.model.primalColumnSolution();
+            // CUIK's progressive tightening: rebuild the rows of x_j once it has shrunk enough.
             const Interval &xj = box[jj];
             if (xj.width() < (1.0 - options_.rebuildRatio) * ws.builtWidth[jj])
             {

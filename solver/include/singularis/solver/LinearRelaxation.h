@@ -51,7 +51,8 @@ namespace singularis::solver
         that occurs in a row (original, and auxiliary when its bounds matter) with CLP, on one
         ClpSimplex model per contract() call, copied from a template and re-solved from the
         previous basis: the dual simplex after the bounds or rows change, the primal simplex
-        from the kept factorization after an objective change. The rows of a variable are
+        from the kept factorization after an objective change. The next LP is always the one
+        whose bound lies nearest to the last LP point, so that few pivots separate them. The rows of a variable are
         rebuilt as soon as its bounds tighten, and a bound that an earlier LP point of the call
         (nearly) attains is not re-optimised.
 
