@@ -54,6 +54,7 @@ namespace singularis::solver
                 {
                     LinearRelaxationOptions lp;
                     lp.maxIterations = options.lpIterationLimit;
+                    lp.minWidth = options.lpWidthRatio * options.sigma;
                     lp_ = std::make_unique<LinearRelaxation>(form_, lp);
                 }
                 if (options.smear)

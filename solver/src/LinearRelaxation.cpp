@@ -454,7 +454,8 @@ namespace singularis::solver
         {
             ws.model.setColumnBounds(static_cast<int>(j), clpBound(box[j].lo), clpBound(box[j].hi));
             ws.builtWidth[j] = box[j].width();
-            const bool thin = !(box[j].width() > 1e-12 * std::max(1.0, magnitude(box[j])));
+            // A thin side is left alone, and so is one already narrower than minWidth.
+            const bool thin = !(box[j].width() > 1e-12 * std::max(1.0, magnitude(box[j]))) || box[j].width() <= options_.minWidth;
             ws.skipLower[j] = thin;
             ws.skipUpper[j] = thin;
         }

@@ -26,6 +26,10 @@ namespace singularis::solver
         bool linearRelaxation = true;  ///< shrink with the LP relaxation after HC4 (else HC4 alone)
         bool certify = true;           ///< run the Newton certification on every solution box
         int lpIterationLimit = 10000;  ///< simplex iterations per LP; a stopped LP changes nothing
+        /** LP1/LP2 skip a variable narrower than lpWidthRatio·σ: shrinking it cannot make the box a
+            solution box sooner, and it halves the LPs of a curve (double butterfly) with the same
+            solution boxes. 0: shrink every variable. */
+        double lpWidthRatio = 0.5;
     };
 
     /** Encloses every solution of `system` (equations and inequalities) inside its variable box by

@@ -24,6 +24,10 @@ namespace singularis::solver
         /** The relaxation rows of a variable are rebuilt as soon as its width shrinks by this
             fraction (CUIK's progressive tightening, Sect. 3.3.3). */
         double rebuildRatio = 0.01;
+        /** LP1/LP2 leave a variable alone once its width is ≤ minWidth (branch-and-prune: a
+            fraction of σ, below which a side no longer keeps a box from being a solution box). An
+            infeasible relaxation is still detected by any LP that is solved. */
+        double minWidth = 0.0;
         /** Shrink every variable that occurs in a row. By default a Square or Bilinear auxiliary
             that is no operand of another relation is left out: its bounds feed nothing (its
             relaxation rows depend on its operands' bounds only). */
