@@ -99,7 +99,11 @@ TEST(LinearRelaxation, ShrinksTheCircleBox)
     // The triangle relaxation of x² and y² on [0.5, 2]²: the LP bounds x by the chord of y².
     const System s = circle();
     const QuadraticForm q(s);
-    const LinearRelaxation lp(q);
+    // Every bound re-optimised on each pass: the default skips a bound that an earlier LP point of
+    // the pass attains within 5% of the width, which stops the passes about 1% short.
+    LinearRelaxationOptions exact;
+    exact.skipTolerance = 0.0;
+    const LinearRelaxation lp(q, exact);
     EXPECT_EQ(lp.numShrunkVariables(), 2U);  // x and y: the bounds of x² and y² feed nothing
     LinearRelaxationOptions all;
     all.allVariables = true;
