@@ -126,7 +126,7 @@ namespace singularis::solver
                     empty = lp_->contract(box, *ws.lp) == Contraction::Empty ||
                             hc4_.contract(box, *ws.hc4) == Contraction::Empty;
                     relax = volumeRatio(box, ws.widths) <= options_.rho;
-                    LinearRelaxation::setWarmStart(*ws.lp, LinearRelaxation::finalBasis(*ws.lp));
+                    LinearRelaxation::resume(*ws.lp);
                 }
                 if (lp_)
                 {

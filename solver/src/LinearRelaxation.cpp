@@ -53,6 +53,9 @@ namespace singularis::solver
         std::vector<double> builtWidth;  ///< width of each column when its rows were built
         std::vector<char> skipLower;
         std::vector<char> skipUpper;
+        std::vector<char> stalledLower;  ///< the last LP of this bound gained < stallTolerance
+        std::vector<char> stalledUpper;
+        bool resume = false;             ///< the next contract() continues the same box
         LPBasis start;
         LPBasis final;
         LinearRelaxationCounters counters;
@@ -215,6 +218,8 @@ namespace singularis::solver
         ws->builtWidth.resize(columns_);
         ws->skipLower.resize(columns_);
         ws->skipUpper.resize(columns_);
+        ws->stalledLower.resize(columns_);
+        ws->stalledUpper.resize(columns_);
         return ws;
     }
 
@@ -225,7 +230,16 @@ namespace singularis::solver
 
     void LinearRelaxation::setWarmStart(ContractorWorkspace &workspace, const LPBasis &basis)
     {
-        static_cast<Workspace &>(workspace).start = basis;
+        auto &ws = static_cast<Workspace &>(workspace);
+        ws.start = basis;
+        ws.resume = false;
+    }
+
+    void LinearRelaxation::resume(ContractorWorkspace &workspace)
+    {
+        auto &ws = static_cast<Workspace &>(workspace);
+        ws.start = ws.final;
+        ws.resume = true;
     }
 
     const LPBasis &LinearRelaxation::finalBasis(const ContractorWorkspace &workspace)
@@ -456,8 +470,11 @@ namespace singularis::solver
             ws.builtWidth[j] = box[j].width();
             // A thin side is left alone, and so is one already narrower than minWidth.
             const bool thin = !(box[j].width() > 1e-12 * std::max(1.0, magnitude(box[j]))) || box[j].width() <= options_.minWidth;
-            ws.skipLower[j] = thin;
-            ws.skipUpper[j] = thin;
+            // A bound whose LP stalled in the previous pass over this box sits this pass out.
+            ws.skipLower[j] = thin || (ws.resume && ws.stalledLower[j]);
+            ws.skipUpper[j] = thin || (ws.resume && ws.stalledUpper[j]);
+            ws.stalledLower[j] = 0;
+            ws.stalledUpper[j] = 0;
         }
         buildRows(box, allRows_, ws);
 
@@ -499,6 +516,9 @@ namespace singularis::solver
         }
         Interval &x = box[static_cast<std::size_t>(column)];
         const double bound = safeBound(column, sign, box, ws);
+        const double gain = sign > 0.0 ? bound - x.lo : x.hi + bound;
+        (sign > 0.0 ? ws.stalledLower : ws.stalledUpper)[static_cast<std::size_t>(column)] =
+            !(gain >= options_.stallTolerance * x.width());
         Step step = Step::Solved;
         if (sign > 0.0)
         {

@@ -28,6 +28,10 @@ namespace singularis::solver
             fraction of σ, below which a side no longer keeps a box from being a solution box). An
             infeasible relaxation is still detected by any LP that is solved. */
         double minWidth = 0.0;
+        /** After resume(), a bound whose LP in the previous pass gained less than this fraction of
+            the width is left out of the next pass (it seldom moves then: 82% of such LPs gain
+            nothing again on the double butterfly); it is solved again in the pass after. */
+        double stallTolerance = 0.01;
         /** Shrink every variable that occurs in a row. By default a Square or Bilinear auxiliary
             that is no operand of another relation is left out: its bounds feed nothing (its
             relaxation rows depend on its operands' bounds only). */
@@ -87,6 +91,12 @@ namespace singularis::solver
             basis of the parent box, say) instead of the slack basis; empty: the slack basis. The
             result is then a function of the box and the basis. */
         static void setWarmStart(ContractorWorkspace &workspace, const LPBasis &basis);
+
+        /** The next contract() through \e workspace is another pass over the box of the last one
+            (Algorithm 3.1, line 7 repeated): it starts from the final basis and skips the bounds
+            that stalled (see stallTolerance). The result stays a function of the box and the
+            passes before. */
+        static void resume(ContractorWorkspace &workspace);
 
         /** The basis the last contract() through \e workspace ended with (empty if it solved no LP). */
         static const LPBasis &finalBasis(const ContractorWorkspace &workspace);
