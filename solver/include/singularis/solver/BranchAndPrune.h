@@ -27,9 +27,10 @@ namespace singularis::solver
         bool certify = true;           ///< run the Newton certification on every solution box
         int lpIterationLimit = 10000;  ///< simplex iterations per LP; a stopped LP changes nothing
         /** LP1/LP2 skip a variable narrower than lpWidthRatio·σ: shrinking it cannot make the box a
-            solution box sooner, and it halves the LPs of a curve (double butterfly) with the same
-            solution boxes. 0: shrink every variable. */
-        double lpWidthRatio = 0.5;
+            solution box sooner. On the double butterfly curve this halves the LPs with the same
+            solution boxes (up to 1%); at 0.8 and above the solution boxes start to multiply. 0:
+            shrink every variable. */
+        double lpWidthRatio = 0.7;
     };
 
     /** Encloses every solution of `system` (equations and inequalities) inside its variable box by
