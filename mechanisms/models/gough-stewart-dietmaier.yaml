@@ -9,8 +9,9 @@ description: >
   The numbers are checked by their consequence only (bench_solver,
   BranchAndPrune/GoughStewartDietmaier, sigma 1e-4): 40 Newton-certified solution clusters,
   Newton from each reaching a distinct root with residual below 1e-13, 40 being the most a
-  general platform can have; the 10 other clusters found lie within 3e-3 of these roots and
-  Newton from them reaches none but these. Equations: the rotation R = [r11 r12 r13; r21 r22
+  general platform can have; the few other clusters (6 with the default solver options, up to 14
+  at sigma 1e-3) are uncertified boxes within about 3e-3 of these roots, from which Newton
+  reaches none but these. Equations: the rotation R = [r11 r12 r13; r21 r22
   r23; r31 r32 r33] by (3.8)-(3.11) (columns s, t orthonormal, w = s x t), and for each leg
   |p + R b_i - a_i|^2 = l_i^2 with |R b_i| = |b_i|, i.e. p.p + 2 p.(R b_i) - 2 a_i.p - 2
   a_i.(R b_i) + |a_i|^2 + |b_i|^2 - l_i^2 = 0: 12 equations in the 12 unknowns p = (x, y, z)
