@@ -5,6 +5,7 @@ add_library(singularis_solver
   src/ExpressionParser.cpp
   src/System.cpp
   src/ExpressionTape.cpp
+  src/DenseLu.cpp
   src/Newton.cpp
   src/IntervalArithmetic.cpp
   src/IntervalEvaluation.cpp

@@ -13,7 +13,7 @@ function(singularis_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-singularis_test(test_solver solver/ExpressionTest.cpp solver/ExpressionTapeTest.cpp solver/SystemTest.cpp solver/NewtonTest.cpp)
+singularis_test(test_solver solver/DenseLuTest.cpp solver/ExpressionTest.cpp solver/ExpressionTapeTest.cpp solver/SystemTest.cpp solver/NewtonTest.cpp)
 singularis_test(test_mechanisms mechanisms/FormulationTest.cpp mechanisms/ModelsTest.cpp mechanisms/VelocityTest.cpp
                 mechanisms/BadInputTest.cpp mechanisms/HexapodTest.cpp)
 singularis_test(test_cli apps/CliTest.cpp)
