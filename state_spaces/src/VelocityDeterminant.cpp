@@ -1,9 +1,11 @@
 #include "singularis/state_spaces/VelocityDeterminant.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 namespace singularis::state_spaces
@@ -34,6 +36,9 @@ namespace singularis::state_spaces
                     derivatives.push_back(e.derivative(k));
                 }
             }
+        for (const Derivative &d : derivatives_)
+            if (std::find(derivativeRows_.begin(), derivativeRows_.end(), d.row) == derivativeRows_.end())
+                derivativeRows_.push_back(d.row);
         entryTape_ = solver::ExpressionTape(entries);
         derivativeTape_ = solver::ExpressionTape(derivatives);
         values_.resize(std::max(entries.size(), derivatives.size()));
@@ -78,8 +83,13 @@ namespace singularis::state_spaces
         const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
         if (pivots.minCoeff() > 1e-11 * pivots.maxCoeff())
         {
-            adjugate_ = lu_.inverse();
-            adjugate_ *= det_;
+            // Jacobi's formula needs only the columns r of det·L⁻¹ whose row r of L depends on
+            // q: one solve of the block against e_r each.
+            for (int r : derivativeRows_)
+            {
+                lu_.solveUnit(r, adjugate_.col(r));
+                adjugate_.col(r) *= det_;
+            }
             return;
         }
         // Near the singularity locus det·L⁻¹ loses accuracy: adj(UΣVᵀ) = det(U)det(V) V adj(Σ) Uᵀ.

@@ -3,9 +3,9 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include "singularis/mechanisms/Formulation.h"
+#include "singularis/solver/DenseLu.h"
 #include "singularis/solver/ExpressionTape.h"
 
 namespace singularis::state_spaces
@@ -15,7 +15,8 @@ namespace singularis::state_spaces
         The gradient uses Jacobi's formula ∂det/∂q_k = tr(adj(L_y) ∂L_y/∂q_k), with ∂L_y/∂q_k
         from the symbolic derivatives of the entries of L (computed once, here, and compiled with
         the entries into ExpressionTapes that share common subexpressions). adj(L_y) is
-        det·L_y⁻¹ from one LU factorisation, or, when L_y is nearly singular (smallest LU pivot
+        det·L_y⁻¹ from one LU factorisation (only its columns r where row r of L_y depends on q,
+        the only ones the formula reads), or, when L_y is nearly singular (smallest LU pivot
         below 1e-11 times the largest), the SVD form
         adj(UΣVᵀ) = det(U)det(V)·V adj(Σ) Uᵀ, which stays finite on the singularity locus.
 
@@ -61,6 +62,7 @@ namespace singularis::state_spaces
         Eigen::MatrixXd constantPart_;       ///< entries that do not depend on q
         std::vector<Position> entries_;      ///< entries that do, in the order of entryTape_
         std::vector<Derivative> derivatives_;///< in the order of derivativeTape_
+        std::vector<int> derivativeRows_;    ///< rows with an entry that depends on q: the columns of adj(L) used
         solver::ExpressionTape entryTape_;
         solver::ExpressionTape derivativeTape_;
         mutable std::vector<double> values_;
@@ -72,6 +74,6 @@ namespace singularis::state_spaces
         mutable double det_ = 0.0;
         mutable Eigen::MatrixXd matrix_;
         mutable Eigen::MatrixXd adjugate_;
-        mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+        mutable solver::DenseLu lu_;
     };
 }
