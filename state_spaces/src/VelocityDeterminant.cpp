@@ -39,6 +39,7 @@ namespace singularis::state_spaces
         for (const Derivative &d : derivatives_)
             if (std::find(derivativeRows_.begin(), derivativeRows_.end(), d.row) == derivativeRows_.end())
                 derivativeRows_.push_back(d.row);
+        eliminateConstantRows();
         entryTape_ = solver::ExpressionTape(entries);
         derivativeTape_ = solver::ExpressionTape(derivatives);
         values_.resize(std::max(entries.size(), derivatives.size()));
@@ -46,6 +47,65 @@ namespace singularis::state_spaces
         matrix_.resize(size_, size_);
         adjugate_.resize(size_, size_);
         lastQ_.resize(variables_);
+    }
+
+    namespace
+    {
+        /** The sign of the permutation i ↦ order[i]. */
+        double permutationSign(const std::vector<int> &order)
+        {
+            int inversions = 0;
+            for (std::size_t i = 0; i < order.size(); ++i)
+                for (std::size_t j = i + 1; j < order.size(); ++j)
+                    inversions += order[i] > order[j];
+            return inversions % 2 == 0 ? 1.0 : -1.0;
+        }
+    }
+
+    void VelocityDeterminant::eliminateConstantRows()
+    {
+        std::vector<bool> varying(static_cast<std::size_t>(size_), false);
+        for (const Position &e : entries_)
+            varying[static_cast<std::size_t>(e.row)] = true;
+        std::vector<int> rows;  // constant rows, then varying ones
+        for (int r = 0; r < size_; ++r)
+            if (!varying[static_cast<std::size_t>(r)])
+                rows.push_back(r);
+        const int constant = static_cast<int>(rows.size());
+        if (constant == 0 || constant == size_)
+            return;
+        Eigen::MatrixXd c(constant, size_);
+        for (int i = 0; i < constant; ++i)
+            c.row(i) = constantPart_.row(rows[static_cast<std::size_t>(i)]);
+        // Columns of a well-conditioned square block C1 of the constant rows, by full pivoting.
+        const Eigen::FullPivLU<Eigen::MatrixXd> pivoted(c);
+        if (pivoted.rank() < constant)
+            return;  // det ≡ 0; the general path says so
+        std::vector<int> columns;
+        for (int i = 0; i < size_; ++i)
+            columns.push_back(pivoted.permutationQ().indices()[i]);
+        std::sort(columns.begin(), columns.begin() + constant);
+        std::sort(columns.begin() + constant, columns.end());
+        Eigen::MatrixXd c1(constant, constant), c2(constant, size_ - constant);
+        for (int j = 0; j < constant; ++j)
+            c1.col(j) = c.col(columns[static_cast<std::size_t>(j)]);
+        for (int j = constant; j < size_; ++j)
+            c2.col(j - constant) = c.col(columns[static_cast<std::size_t>(j)]);
+        const Eigen::PartialPivLU<Eigen::MatrixXd> lu1(c1);
+        eliminated_ = lu1.solve(c2);
+        varyingIndex_.assign(static_cast<std::size_t>(size_), -1);
+        for (int r = 0; r < size_; ++r)
+            if (varying[static_cast<std::size_t>(r)])
+            {
+                varyingIndex_[static_cast<std::size_t>(r)] = static_cast<int>(rows.size()) - constant;
+                rows.push_back(r);
+            }
+        varyingRows_.assign(rows.begin() + constant, rows.end());
+        columns_ = columns;
+        constantFactor_ = permutationSign(rows) * permutationSign(columns) * lu1.determinant();
+        constantPivot_ = lu1.matrixLU().diagonal().cwiseAbs().maxCoeff();
+        schur_.resize(size_ - constant, size_ - constant);
+        unit_.resize(size_ - constant);
     }
 
     void VelocityDeterminant::factorise(const Eigen::Ref<const Eigen::VectorXd> &q) const
@@ -57,7 +117,25 @@ namespace singularis::state_spaces
         entryTape_.evaluate(q.data(), values_.data(), scratch_.data());
         for (std::size_t i = 0; i < entries_.size(); ++i)
             matrix_(entries_[i].row, entries_[i].column) = values_[i];
-        if (size_ > 0)
+        if (!varyingRows_.empty())
+        {
+            // det L = ±det(C1)·det(S), S = V2 − V1 C1⁻¹C2 with C1⁻¹C2 computed once.
+            const int constant = size_ - static_cast<int>(varyingRows_.size());
+            for (int a = 0; a < schur_.rows(); ++a)
+            {
+                const int r = varyingRows_[static_cast<std::size_t>(a)];
+                for (int b = 0; b < schur_.cols(); ++b)
+                {
+                    double v = matrix_(r, columns_[static_cast<std::size_t>(constant + b)]);
+                    for (int k = 0; k < constant; ++k)
+                        v -= matrix_(r, columns_[static_cast<std::size_t>(k)]) * eliminated_(k, b);
+                    schur_(a, b) = v;
+                }
+            }
+            lu_.compute(schur_);
+            det_ = constantFactor_ * lu_.determinant();
+        }
+        else if (size_ > 0)
         {
             lu_.compute(matrix_);
             det_ = lu_.determinant();
@@ -81,7 +159,22 @@ namespace singularis::state_spaces
         // The pivots of the LU say how far L is from singular, for free (an rcond estimate would
         // cost more than the inverse here).
         const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
-        if (pivots.minCoeff() > 1e-11 * pivots.maxCoeff())
+        if (!varyingRows_.empty() && pivots.minCoeff() > 1e-11 * std::max(pivots.maxCoeff(), constantPivot_))
+        {
+            // Column r of L⁻¹ for a varying row r: x2 = S⁻¹e_a on the free columns, x1 = −C1⁻¹C2 x2.
+            const int constant = size_ - static_cast<int>(varyingRows_.size());
+            for (int r : derivativeRows_)
+            {
+                lu_.solveUnit(varyingIndex_[static_cast<std::size_t>(r)], unit_);
+                auto column = adjugate_.col(r);
+                for (int b = 0; b < unit_.size(); ++b)
+                    column[columns_[static_cast<std::size_t>(constant + b)]] = det_ * unit_[b];
+                for (int k = 0; k < constant; ++k)
+                    column[columns_[static_cast<std::size_t>(k)]] = -det_ * eliminated_.row(k).dot(unit_);
+            }
+            return;
+        }
+        if (varyingRows_.empty() && pivots.minCoeff() > 1e-11 * pivots.maxCoeff())
         {
             // Jacobi's formula needs only the columns r of det·L⁻¹ whose row r of L depends on
             // q: one solve of the block against e_r each.

@@ -93,6 +93,27 @@ TEST(SingularityFreeConstraint, AnalyticJacobianMatchesCentralDifferences)
     EXPECT_LT(jacobianError(full, q, 3.333, 4), 1e-6);
 }
 
+TEST(VelocityDeterminant, EliminatingConstantRowsKeepsDetAndGradient)  // the CuikSuite's 3-RPR: 8 of 12 rows of Φ_y are constant
+{
+    auto rpr = mechanisms::loadMechanismFile(std::string(SINGULARIS_MODELS_DIR) +
+                                             "/../../benchmarks/planning/three-rpr-cuik.yaml");
+    const Eigen::VectorXd q = test::configuration(rpr, {{"L2", 15.38}, {"L3", 12.0}});
+    const state_spaces::SingularityFreeConstraint c(rpr.formulation, 3.125e-6);
+    const state_spaces::CSpaceConstraint cspace(rpr.formulation);
+    // Independent reference: det of the y columns (all but the inputs L2, L3) of the analytic Φ_q.
+    Eigen::MatrixXd phiQ(cspace.getCoDimension(), cspace.getAmbientDimension());
+    cspace.jacobian(q, phiQ);
+    const Eigen::MatrixXd phiY = phiQ.rightCols(phiQ.cols() - 2);
+    for (const Eigen::VectorXd &at : {q, Eigen::VectorXd(q + 0.01 * Eigen::VectorXd::Ones(q.size()))})
+    {
+        cspace.jacobian(at, phiQ);
+        const double reference = Eigen::MatrixXd(phiQ.rightCols(phiQ.cols() - 2)).determinant();
+        EXPECT_NEAR(c.determinant(at), reference, 1e-10 * std::abs(reference));
+    }
+    EXPECT_GT(std::abs(phiY.determinant()), 1.0 / 3.125e-6 * 0.9);
+    EXPECT_LT(jacobianError(c, q, 1.0 / std::abs(phiY.determinant()), 5), 1e-6);
+}
+
 TEST(SingularityFreeConstraint, LiftAndProjectionLieOnTheManifold)
 {
     auto rrr = test::loadModel("three-rrr-base");

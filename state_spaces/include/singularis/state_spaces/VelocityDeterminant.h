@@ -54,6 +54,7 @@ namespace singularis::state_spaces
             int variable;
         };
 
+        void eliminateConstantRows();
         void factorise(const Eigen::Ref<const Eigen::VectorXd> &q) const;
         void adjugate() const;
 
@@ -74,6 +75,18 @@ namespace singularis::state_spaces
         mutable double det_ = 0.0;
         mutable Eigen::MatrixXd matrix_;
         mutable Eigen::MatrixXd adjugate_;
-        mutable solver::DenseLu lu_;
+        mutable solver::DenseLu lu_;  ///< of S when constant rows are eliminated, of the block otherwise
+
+        // Rows of L that do not depend on q ([C1 C2] in the column order columns_) are
+        // eliminated once; only the Schur complement S = V2 − V1 C1⁻¹C2 of the varying rows V is
+        // factorised per q. Empty varyingRows_: no constant row, or they are dependent.
+        std::vector<int> varyingRows_;
+        std::vector<int> varyingIndex_;  ///< position in varyingRows_ of each row, −1 if constant
+        std::vector<int> columns_;       ///< the columns of C1, then the others
+        Eigen::MatrixXd eliminated_;     ///< C1⁻¹C2
+        double constantFactor_ = 1.0;    ///< ±det(C1), with the signs of both permutations
+        double constantPivot_ = 0.0;     ///< largest LU pivot of C1
+        mutable Eigen::MatrixXd schur_;
+        mutable Eigen::VectorXd unit_;
     };
 }
