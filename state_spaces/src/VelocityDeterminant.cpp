@@ -104,6 +104,13 @@ namespace singularis::state_spaces
         columns_ = columns;
         constantFactor_ = permutationSign(rows) * permutationSign(columns) * lu1.determinant();
         constantPivot_ = lu1.matrixLU().diagonal().cwiseAbs().maxCoeff();
+        columnPosition_.resize(static_cast<std::size_t>(size_));
+        for (int j = 0; j < size_; ++j)
+            columnPosition_[static_cast<std::size_t>(columns_[static_cast<std::size_t>(j)])] = j;
+        varyingTemplate_.resize(size_ - constant, size_);
+        for (int a = 0; a < size_ - constant; ++a)
+            for (int j = 0; j < size_; ++j)
+                varyingTemplate_(a, j) = constantPart_(varyingRows_[static_cast<std::size_t>(a)], columns_[static_cast<std::size_t>(j)]);
         schur_.resize(size_ - constant, size_ - constant);
         unit_.resize(size_ - constant);
     }
@@ -113,30 +120,28 @@ namespace singularis::state_spaces
         if (factorised_ && std::memcmp(q.data(), lastQ_.data(), sizeof(double) * variables_) == 0)
             return;
         lastQ_ = q.head(variables_);
-        matrix_ = constantPart_;
         entryTape_.evaluate(q.data(), values_.data(), scratch_.data());
-        for (std::size_t i = 0; i < entries_.size(); ++i)
-            matrix_(entries_[i].row, entries_[i].column) = values_[i];
         if (!varyingRows_.empty())
         {
-            // det L = ±det(C1)·det(S), S = V2 − V1 C1⁻¹C2 with C1⁻¹C2 computed once.
-            const int constant = size_ - static_cast<int>(varyingRows_.size());
-            for (int a = 0; a < schur_.rows(); ++a)
-            {
-                const int r = varyingRows_[static_cast<std::size_t>(a)];
-                for (int b = 0; b < schur_.cols(); ++b)
-                {
-                    double v = matrix_(r, columns_[static_cast<std::size_t>(constant + b)]);
-                    for (int k = 0; k < constant; ++k)
-                        v -= matrix_(r, columns_[static_cast<std::size_t>(k)]) * eliminated_(k, b);
-                    schur_(a, b) = v;
-                }
-            }
+            // det L = ±det(C1)·det(S), S = V2 − V1 C1⁻¹C2 with C1⁻¹C2 computed once; L itself is
+            // assembled only if the SVD is needed (adjugate()).
+            varying_ = varyingTemplate_;
+            for (std::size_t i = 0; i < entries_.size(); ++i)
+                varying_(varyingIndex_[static_cast<std::size_t>(entries_[i].row)],
+                         columnPosition_[static_cast<std::size_t>(entries_[i].column)]) = values_[i];
+            const int constant = static_cast<int>(eliminated_.rows());
+            schur_ = varying_.rightCols(schur_.cols());
+            schur_.noalias() -= varying_.leftCols(constant) * eliminated_;
             lu_.compute(schur_);
             det_ = constantFactor_ * lu_.determinant();
+            matrixReady_ = false;
         }
         else if (size_ > 0)
         {
+            matrix_ = constantPart_;
+            for (std::size_t i = 0; i < entries_.size(); ++i)
+                matrix_(entries_[i].row, entries_[i].column) = values_[i];
+            matrixReady_ = true;
             lu_.compute(matrix_);
             det_ = lu_.determinant();
         }
@@ -186,6 +191,14 @@ namespace singularis::state_spaces
             return;
         }
         // Near the singularity locus det·L⁻¹ loses accuracy: adj(UΣVᵀ) = det(U)det(V) V adj(Σ) Uᵀ.
+        if (!matrixReady_)
+        {
+            matrix_ = constantPart_;
+            for (std::size_t a = 0; a < varyingRows_.size(); ++a)
+                for (int j = 0; j < size_; ++j)
+                    matrix_(varyingRows_[a], columns_[static_cast<std::size_t>(j)]) = varying_(static_cast<Eigen::Index>(a), j);
+            matrixReady_ = true;
+        }
         const Eigen::JacobiSVD<Eigen::MatrixXd> svd(matrix_, Eigen::ComputeFullU | Eigen::ComputeFullV);
         const Eigen::VectorXd &sigma = svd.singularValues();
         Eigen::VectorXd cofactor(size_);

@@ -74,6 +74,7 @@ namespace singularis::state_spaces
         mutable bool adjugateReady_ = false;
         mutable double det_ = 0.0;
         mutable Eigen::MatrixXd matrix_;
+        mutable bool matrixReady_ = false;  ///< matrix_ holds L at the last q
         mutable Eigen::MatrixXd adjugate_;
         mutable solver::DenseLu lu_;  ///< of S when constant rows are eliminated, of the block otherwise
 
@@ -83,6 +84,9 @@ namespace singularis::state_spaces
         std::vector<int> varyingRows_;
         std::vector<int> varyingIndex_;  ///< position in varyingRows_ of each row, −1 if constant
         std::vector<int> columns_;       ///< the columns of C1, then the others
+        std::vector<int> columnPosition_;///< position of each column in columns_
+        Eigen::MatrixXd varyingTemplate_;///< [V1 V2] with the entries that depend on q zeroed
+        mutable Eigen::MatrixXd varying_;///< [V1 V2] at the last q
         Eigen::MatrixXd eliminated_;     ///< C1⁻¹C2
         double constantFactor_ = 1.0;    ///< ±det(C1), with the signs of both permutations
         double constantPivot_ = 0.0;     ///< largest LU pivot of C1
