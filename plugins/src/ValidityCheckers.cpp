@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include <ompl/util/Console.h>
+
 #include "singularis/mechanisms/Geometry.h"
 #include "singularis/mechanisms/SingularitySystem.h"
 #include "singularis/mechanisms/YamlReader.h"
@@ -106,6 +108,10 @@ namespace singularis::plugins
             return [=](const ValidityCheckerRequest &r) -> std::shared_ptr<state_spaces::ConfigurationValidityChecker> {
                 double margin = 0.0;
                 const solver::BoxSet boxes = boxSet(r, name, defaultSet, margin);
+                if (!boxes.stats.complete)
+                    OMPL_WARN("%s: the box set is incomplete (a limit stopped its computation); the part of the set it "
+                              "misses is not %s", name.c_str(), mode == state_spaces::BoxSetValidityChecker::Mode::Avoid
+                                                                    ? "avoided" : "allowed");
                 return std::make_shared<state_spaces::BoxSetValidityChecker>(r.si, boxes, r.constraint->configurationDimension(),
                                                                              margin, mode);
             };

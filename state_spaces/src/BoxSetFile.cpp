@@ -37,6 +37,8 @@ namespace singularis::state_spaces
                 box.certified = b.value("certified", false);
                 f.boxes.boxes.push_back(std::move(box));
             }
+            // A file that does not say it is complete is not taken as complete.
+            f.boxes.stats.complete = j.contains("stats") && j["stats"].value("complete", false);
         }
         catch (const nlohmann::json::exception &e)
         {

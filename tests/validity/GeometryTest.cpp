@@ -22,7 +22,9 @@ seed: {J1: 0, J2: 0}
     /** Loads the two-bar file followed by `sections`; returns the geometry. */
     mechanisms::MechanismGeometry load(const std::string &sections)
     {
-        const std::string path = testing::TempDir() + "/geometry_test.yaml";
+        // One file per test: ctest runs the tests of this file as parallel processes.
+        const std::string path = testing::TempDir() + "/geometry_test_" +
+                                 testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
         std::ofstream(path) << kTwoBars << sections;
         return mechanisms::loadGeometry(mechanisms::loadMechanismFile(path));
     }
@@ -36,7 +38,7 @@ seed: {J1: 0, J2: 0}
         }
         catch (const mechanisms::InputError &e)
         {
-            EXPECT_NE(e.file().find("geometry_test.yaml"), std::string::npos);
+            EXPECT_NE(e.file().find("geometry_test_"), std::string::npos);
             return {e.line(), e.column()};
         }
         ADD_FAILURE() << "no InputError for:\n" << sections;

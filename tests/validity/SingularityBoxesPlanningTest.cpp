@@ -1,8 +1,9 @@
-// OMPL's RRTConnect on the plain C-space of the sinusoid (Sect. 5.4) with its forward singularity
-// set as an obstacle (issue 7): sinusoid-singularity-boxes.yaml computes the set on demand with
-// branch-and-prune; every densified path state is outside the boxes, so det L_y keeps its sign,
-// while a path planned without them crosses det L_y = 0. (The 3-RRR's forward set on its
-// planning slice takes more than ten minutes at sigma 0.5, too long for a test.)
+// OMPL's RRTConnect on the plain C-space with a forward singularity set as an obstacle (issue 7):
+// the sinusoid (Sect. 5.4), whose set sinusoid-singularity-boxes.yaml computes on demand with
+// branch-and-prune, and the 3-RRR's constant-orientation slice, whose set (tens of minutes of
+// branch-and-prune) three-rrr-singularity-boxes.yaml reads from a saved boxes.json. Every densified
+// path state is outside the boxes, so det L_y keeps its sign, while a path planned without them
+// crosses det L_y = 0.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "../mechanisms/TestModels.h"
 #include "singularis/mechanisms/SingularitySystem.h"
 #include "singularis/plugins/ValidityCheckers.h"
+#include "singularis/state_spaces/BoxSetFile.h"
 #include "singularis/state_spaces/BoxSetValidityChecker.h"
 #include "singularis/state_spaces/CSpaceConstraint.h"
 
@@ -110,4 +112,32 @@ TEST(SingularityBoxesPlanning, RRTConnectOnTheCSpaceStaysOutsideTheForwardSingul
     const PathCount crossing = planAndCount(problem, plain, boxes, 0.05);
     EXPECT_GT(crossing.inside, 0);
     EXPECT_GT(crossing.otherSign, 0);
+}
+
+TEST(SingularityBoxesPlanning, RRTConnectOnTheThreeRrrSliceStaysOutsideTheSavedForwardSingularityBoxes)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(5);
+    const planners::PlanningProblem problem = planners::loadPlanningProblem(test::modelPath("three-rrr-singularity-boxes"));
+    ASSERT_FALSE(problem.avoid.has_value());
+    const state_spaces::BoxSetFile saved =
+        state_spaces::readBoxSetFile(std::string(SINGULARIS_MODELS_DIR) + "/three-rrr-plan-forward.boxes.json");
+    ASSERT_EQ(saved.set, "forward");
+    ASSERT_GT(saved.boxes.boxes.size(), 100u);
+    EXPECT_TRUE(saved.boxes.stats.complete);
+
+    const plugins::PluginRegistry registry = plugins::builtinPlugins();
+    planners::PlanningContext context = planners::makePlanningContext(problem, planners::ConstrainedSpaceType::Projected);
+    plugins::installValidityCheckers(context, problem, registry);
+    const auto *checker = dynamic_cast<const state_spaces::AllValidityChecker *>(context.setup->getStateValidityChecker().get());
+    ASSERT_NE(checker, nullptr);
+    ASSERT_EQ(checker->parts().size(), 2u);
+    const auto *boxChecker = dynamic_cast<const state_spaces::BoxSetValidityChecker *>(checker->parts()[1].second.get());
+    ASSERT_NE(boxChecker, nullptr);
+    EXPECT_EQ(boxChecker->boxCount(), saved.boxes.boxes.size());
+
+    const PathCount avoiding = planAndCount(problem, context, saved.boxes, 0.001);
+    EXPECT_GT(avoiding.checked, 100);
+    EXPECT_EQ(avoiding.inside, 0);
+    EXPECT_EQ(avoiding.otherSign, 0);
 }

@@ -10,7 +10,7 @@ namespace singularis::state_spaces
     struct BoxSetFile
     {
         std::string set;                 ///< "forward", "cspace", ...
-        solver::BoxSet boxes;            ///< variables and boxes (stats are not read)
+        solver::BoxSet boxes;            ///< variables and boxes; of the stats only `complete` is read
         int configurationVariables = 0;  ///< system.configuration_variables: Φ's variables first
     };
 
