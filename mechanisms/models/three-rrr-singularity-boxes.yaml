@@ -5,8 +5,9 @@ description: >
   three-rrr-plan.yaml (Sect. 5.4, Example 1: constant orientation theta8 = 0, working mode
   (+,+,-)) with 'avoid: none': OMPL's RRTConnect plans on the C-space slice itself (a
   ProjectedStateSpace of Phi and out.theta = 0), and the validity checker 'singularity_boxes'
-  makes every state inside a box of the slice's forward singularity set, inflated by 0.001 (so
-  that no motion between two checked states cuts a corner of a box), invalid. The set is read
+  makes every state inside a box of the slice's forward singularity set, inflated by 0.001 (the
+  boxes are flat in the fixed coordinates L8.c, L8.s: the margin catches states that Newton puts
+  within rounding of them), invalid. The set is read
   from three-rrr-plan-forward.boxes.json, saved by
     singularis singularities three-rrr-plan.yaml --set forward --sigma 0.25 --fix out.theta=0
       --out three-rrr-plan-forward.boxes.json

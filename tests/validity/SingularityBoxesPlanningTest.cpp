@@ -140,4 +140,10 @@ TEST(SingularityBoxesPlanning, RRTConnectOnTheThreeRrrSliceStaysOutsideTheSavedF
     EXPECT_GT(avoiding.checked, 100);
     EXPECT_EQ(avoiding.inside, 0);
     EXPECT_EQ(avoiding.otherSign, 0);
+
+    // Without the boxes RRTConnect's path runs through the forward singularity locus.
+    planners::PlanningContext plain = planners::makePlanningContext(problem, planners::ConstrainedSpaceType::Projected);
+    const PathCount crossing = planAndCount(problem, plain, saved.boxes, 0.001);
+    EXPECT_GT(crossing.inside, 0);
+    EXPECT_GT(crossing.otherSign, 0);
 }
