@@ -1,7 +1,7 @@
 // Validity-check throughput on the 3-RRR (issue 7): FCL collision and distance queries of
-// three-rrr-obstacle.yaml, and the R-tree box-set checker over boxes of the forward singularity set
-// of the constant-orientation slice (branch-and-prune at sigma 0.5 stopped after 20 s: the complete
-// set takes more than ten minutes; only the lookup is timed), at configurations along the straight
+// three-rrr-obstacle.yaml, and the R-tree box-set checker over the complete forward singularity set
+// of the constant-orientation slice saved in three-rrr-plan-forward.boxes.json (2209 boxes, sigma
+// 0.25, margin 0.001 as in three-rrr-singularity-boxes.yaml), at configurations along the straight
 // start-goal segment projected onto C; and the same checker over 20000 boxes of side 0.1 centred
 // near those configurations (a set as large as a fine singularity set), to see how the R-tree
 // scales. Counters: items_per_second = checks/s.
@@ -13,9 +13,8 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "singularis/mechanisms/Geometry.h"
-#include "singularis/mechanisms/SingularitySystem.h"
 #include "singularis/planners/PlanningProblem.h"
-#include "singularis/solver/BranchAndPrune.h"
+#include "singularis/state_spaces/BoxSetFile.h"
 #include "singularis/state_spaces/BoxSetValidityChecker.h"
 #include "singularis/state_spaces/CollisionModel.h"
 #include "singularis/state_spaces/CSpaceConstraint.h"
@@ -45,17 +44,11 @@ namespace
             collisions = std::make_unique<state_spaces::CollisionModel>(
                 std::dynamic_pointer_cast<const mechanisms::JointFormulation>(problem.file.formulation),
                 mechanisms::loadGeometry(problem.file));
-            mechanisms::SingularitySystemOptions options;
-            options.extraEquations = planners::fixedEquations(problem);
-            solver::BranchAndPruneOptions solverOptions;
-            solverOptions.sigma = 0.5;
-            solverOptions.timeLimit = 20.0;
-            const solver::BoxSet set = solver::branchAndPrune(
-                mechanisms::buildSingularitySystem(*problem.file.formulation, mechanisms::SingularitySet::Forward, options).system,
-                solverOptions);
+            const state_spaces::BoxSetFile set =
+                state_spaces::readBoxSetFile(std::string(SINGULARIS_MODELS_DIR) + "/three-rrr-plan-forward.boxes.json");
             const int nq = static_cast<int>(problem.startConfiguration.size());
             const auto si = std::make_shared<ompl::base::SpaceInformation>(std::make_shared<ompl::base::RealVectorStateSpace>(nq));
-            boxes = std::make_unique<state_spaces::BoxSetValidityChecker>(si, set, nq, 0.05,
+            boxes = std::make_unique<state_spaces::BoxSetValidityChecker>(si, set.boxes, nq, 0.001,
                                                                           state_spaces::BoxSetValidityChecker::Mode::Avoid);
             std::mt19937 rng(1);
             std::normal_distribution<double> offset(0.0, 0.2);
