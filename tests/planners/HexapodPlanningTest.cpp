@@ -3,6 +3,7 @@
 // ellipsoid's surface solved by J f = w (mechanisms::checkWrenchFeasibility), the sign of det J.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -51,7 +52,9 @@ namespace
         planners::configureHexapodPlanner(*planner, problem);
         c.setup->setPlanner(planner);
         Plan p;
-        p.status = c.setup->solve(problem.timeLimit);
+        // The atlas, not the clock, bounds these runs: the file's time limit suits a Release
+        // build, a sanitizer build runs about ten times slower.
+        p.status = c.setup->solve(std::max(problem.timeLimit, 300.0));
         p.seconds = c.setup->getLastPlanComputationTime();
         p.charts = planner->atlas() ? planner->atlas()->chartCount() : 0;
         p.noPath = planner->noPathProved();

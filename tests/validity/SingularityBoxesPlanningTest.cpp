@@ -41,7 +41,9 @@ namespace
         auto planner = std::make_shared<ompl::geometric::RRTConnect>(context.setup->getSpaceInformation());
         planners::configurePlanner(*planner, problem, context);
         context.setup->setPlanner(planner);
-        EXPECT_EQ(context.setup->solve(15.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        // RRTConnect stops at its first solution (about a second in a Release build); the limit
+        // leaves room for sanitizer builds.
+        EXPECT_EQ(context.setup->solve(120.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
         ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
         path.interpolate();
         const state_spaces::CSpaceConstraint cspace(problem.file.formulation, planners::fixedEquations(problem),
