@@ -1,6 +1,8 @@
 #include <cmath>
 #include <random>
+#include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -154,4 +156,24 @@ TEST(IntervalEvaluation, RejectsATooSmallBox)
     EXPECT_THROW(evaluateInterval(e, Box(2, Interval{0.0, 1.0})), std::out_of_range);
     EXPECT_NO_THROW(evaluateInterval(e, Box(3, Interval{0.0, 1.0})));
     EXPECT_EQ(evaluateInterval(5.0, Box{}).lo, 5.0);
+}
+
+TEST(IntervalEvaluation, OutwardRoundingIsNextafter)
+{
+    // roundUp/roundDown step on the bit pattern; they must agree with std::nextafter everywhere,
+    // including zeros, subnormals, the largest finite doubles and the infinities.
+    const double tiny = std::numeric_limits<double>::denorm_min(), huge = std::numeric_limits<double>::max();
+    std::vector<double> values{0.0, -0.0, tiny, -tiny, 2.0 * tiny, std::numeric_limits<double>::min(),
+                               -std::numeric_limits<double>::min(), 1.0, -1.0, huge, -huge, kInfinity, -kInfinity};
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+    for (int i = 0; i < 2000; ++i)
+        values.push_back((i % 2 ? -1.0 : 1.0) * std::pow(10.0, exponent(rng)));
+    for (double x : values)
+    {
+        EXPECT_EQ(roundUp(x), std::nextafter(x, kInfinity)) << x;
+        EXPECT_EQ(roundDown(x), std::nextafter(x, -kInfinity)) << x;
+    }
+    EXPECT_TRUE(std::isnan(roundUp(std::nan(""))));
+    EXPECT_TRUE(std::isnan(roundDown(std::nan(""))));
 }

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "singularis/solver/Interval.h"
@@ -10,8 +12,9 @@ namespace singularis::solver
     /** \brief Outward-rounded interval arithmetic on Interval.
 
         Every operation returns an enclosure of the exact range: the result of each floating-point
-        endpoint computation (round to nearest) is moved one ulp outwards with std::nextafter,
-        two ulps for the library functions sin, cos and sqrt. An interval with lo > hi (or a NaN
+        endpoint computation (round to nearest) is moved one ulp outwards (std::nextafter's value,
+        computed inline on the bit pattern: the solver's HC4 spends a tenth of its time there with
+        the libm call), two ulps for the library functions sin, cos and sqrt. An interval with lo > hi (or a NaN
         endpoint) is empty; operations on empty intervals return an empty interval. Infinite
         endpoints are allowed (0 · ∞ is taken as 0). */
 
@@ -35,16 +38,26 @@ namespace singularis::solver
         return !(a.lo <= a.hi);
     }
 
-    /** \brief The largest double below \e x (exact for ±∞). */
-    inline double roundDown(double x)
-    {
-        return std::nextafter(x, -kInfinity);
-    }
-
-    /** \brief The smallest double above \e x (exact for ±∞). */
+    /** \brief The smallest double above \e x: std::nextafter(x, ∞) (∞ and NaN are kept). The
+        IEEE 754 bit pattern of a double, read as an integer, is monotonic in |x|, so the next
+        double up is one integer step away from zero for x > 0 and towards zero for x < 0. */
     inline double roundUp(double x)
     {
-        return std::nextafter(x, kInfinity);
+        if (!(x < kInfinity))
+            return x;  // +∞ or NaN
+        if (x == 0.0)
+            return std::numeric_limits<double>::denorm_min();
+        std::uint64_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        bits = x > 0.0 ? bits + 1 : bits - 1;
+        std::memcpy(&x, &bits, sizeof bits);
+        return x;
+    }
+
+    /** \brief The largest double below \e x: std::nextafter(x, −∞) (−∞ and NaN are kept). */
+    inline double roundDown(double x)
+    {
+        return -roundUp(-x);
     }
 
     /** \brief [a.lo, a.hi] ∩ [b.lo, b.hi]; possibly empty. */
