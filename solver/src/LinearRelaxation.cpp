@@ -7,6 +7,7 @@
 #include <ClpFactorization.hpp>
 #include <ClpPrimalColumnDantzig.hpp>
 #include <ClpSimplex.hpp>
+#include <ClpDualRowDantzig.hpp>
 #include <CoinPackedMatrix.hpp>
 
 #include "singularis/solver/IntervalArithmetic.h"
@@ -187,6 +188,15 @@ namespace singularis::solver
         // cheaper per pivot than steepest edge and takes as many of them here.
         ClpPrimalColumnDantzig dantzig;
         template_->setPrimalColumnPivotAlgorithm(dantzig);
+        // Likewise for the dual simplex, which starts every box and follows every row rebuild:
+        // its steepest-edge weights are re-initialised on each solve, Dantzig's need none.
+        ClpDualRowDantzig dualDantzig;
+        template_->setDualRowPivotAlgorithm(dualDantzig);
+        // The relaxation rows are rewritten in place for every box, so CLP re-scales the matrix
+        // on every solve; unscaled, the small LPs of a box take fewer instructions (−6% on the
+        // double butterfly) and as many pivots. A badly scaled LP that fails only keeps its box
+        // (Step::Failed), and the bounds are made safe either way (safeBound).
+        template_->scaling(0);
 
         // Where each CSR entry lives among CLP's elements (rewritten in place per box).
         const CoinPackedMatrix *clp = template_->matrix();
