@@ -13,8 +13,9 @@ namespace singularis::planners
     class Atlas::CentreIndex
     {
     public:
-        CentreIndex(const std::vector<Chart> &charts, int dimension)
-          : dataset_{charts}, tree_(dimension, dataset_, nanoflann::KDTreeSingleIndexAdaptorParams(16))
+        /** `capacity` (the chart limit) sets the number of sub-trees nanoflann prepares, log2 of it. */
+        CentreIndex(const std::vector<Chart> &charts, int dimension, std::size_t capacity)
+          : dataset_{charts}, tree_(dimension, dataset_, nanoflann::KDTreeSingleIndexAdaptorParams(16), capacity)
         {
         }
 
@@ -72,7 +73,7 @@ namespace singularis::planners
         if (!(parameters_.radius > 0.0) || !(parameters_.epsilon > 0.0) || !(parameters_.alpha > 0.0) ||
             !(parameters_.alpha < M_PI / 2.0))
             throw std::invalid_argument("the atlas needs r > 0, epsilon > 0 and 0 < alpha < pi/2");
-        index_ = std::make_unique<CentreIndex>(charts_, ambient_);
+        index_ = std::make_unique<CentreIndex>(charts_, ambient_, std::max<std::size_t>(parameters_.maxCharts, 2));
         newtonMatrix_.resize(ambient_, ambient_);
         newtonRhs_.resize(ambient_);
         newtonStep_.resize(ambient_);
@@ -103,6 +104,28 @@ namespace singularis::planners
         basis.setZero(ambient_, manifold_);
         basis.bottomRows(manifold_).setIdentity();
         basis.applyOnTheLeft(qr_.householderQ());
+        return true;
+    }
+
+    bool Atlas::tangentBasis(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::MatrixXd &parent,
+                             Eigen::MatrixXd &basis) const
+    {
+        const int k = ambient_ - manifold_;
+        constraint_->jacobian(x, jacobian_);
+        if (!jacobian_.allFinite())
+            return false;
+        newtonMatrix_.topRows(k) = jacobian_;
+        newtonMatrix_.bottomRows(manifold_) = parent.transpose();
+        lu_.compute(newtonMatrix_);
+        const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
+        if (pivots.minCoeff() <= 1e-12 * std::max(1.0, pivots.maxCoeff()))
+            return false;
+        basis.resize(ambient_, manifold_);
+        for (int c = 0; c < manifold_; ++c)
+            lu_.solveUnit(k + c, basis.col(c));
+        thinQr_.compute(basis);
+        basis.setIdentity();
+        basis.applyOnTheLeft(thinQr_.householderQ());
         return true;
     }
 
@@ -166,10 +189,29 @@ namespace singularis::planners
     bool Atlas::psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const
     {
         const Chart &c = charts_[chart];
-        const int k = ambient_ - manifold_;
         tangentPoint_ = c.centre();  // Eq. (5.6): x_j^i = x_i + Φ_i s
         tangentPoint_.noalias() += c.basis() * s;
         x = tangentPoint_;
+        return project(chart, s, x);
+    }
+
+    bool Atlas::psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, const Eigen::Ref<const Eigen::VectorXd> &near,
+                    Eigen::Ref<Eigen::VectorXd> x) const
+    {
+        const Chart &c = charts_[chart];
+        tangentPoint_ = c.centre();
+        tangentPoint_.noalias() += c.basis() * s;
+        // near + Φ_i(s − Φ_iᵀ(near − x_i)) satisfies the chart equation of (5.7) exactly.
+        newtonStep_ = tangentPoint_ - near;
+        x = near;
+        x.noalias() += c.basis() * (c.basis().transpose() * newtonStep_);
+        return project(chart, s, x);
+    }
+
+    bool Atlas::project(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const
+    {
+        const Chart &c = charts_[chart];
+        const int k = ambient_ - manifold_;
         if (chordChart_ != chart)
         {
             // The chord variant of (5.8): [F_x(x_i); Φ_iᵀ] factorised once per chart.
@@ -196,19 +238,24 @@ namespace singularis::planners
                 return true;
             if (iteration == parameters_.newtonIterations)
                 break;
-            // The chord iteration contracts linearly; when it stalls, switch to Newton (5.8):
+            // The chord iteration contracts linearly; when it gains less than a factor 10 per
+            // step, switch to Newton (5.8):
             // [F_x(x); Φ_iᵀ] Δx = −[F; Φ_iᵀ(x − x_j^i)].
-            chord = chord && residual < 0.25 * previous;
+            chord = chord && residual < 0.1 * previous;
             previous = residual;
             if (chord)
-                newtonStep_ = chordLu_.solve(newtonRhs_);
+            {
+                newtonStep_ = newtonRhs_;
+                chordLu_.solveInPlace(newtonStep_);
+            }
             else
             {
                 constraint_->jacobian(x, jacobian_);
                 newtonMatrix_.topRows(k) = jacobian_;
                 newtonMatrix_.bottomRows(manifold_) = c.basis().transpose();
                 lu_.compute(newtonMatrix_);
-                newtonStep_ = lu_.solve(newtonRhs_);
+                newtonStep_ = newtonRhs_;
+                lu_.solveInPlace(newtonStep_);
             }
             x -= newtonStep_;
             newtonStep_ = x - tangentPoint_;
@@ -247,7 +294,7 @@ namespace singularis::planners
                 if ((x - charts_[i].tangentPoint(s)).norm() > parameters_.epsilon)
                     continue;
                 // Eq. (5.11): neighbouring tangent spaces are nearly parallel.
-                if (!tangentBasis(x, basis))
+                if (!tangentBasis(x, charts_[i].basis(), basis))
                     continue;
                 accepted = std::abs((charts_[i].basis().transpose() * basis).determinant()) >= minCosine;
             }
@@ -313,7 +360,7 @@ namespace singularis::planners
     {
         const Chart &c = charts_[owner];
         Eigen::VectorXd x1(ambient_);
-        if (!psi(owner, c.psiInverse(from + t1 * direction), x1))
+        if (!psi(owner, c.psiInverse(from + t1 * direction), x0, x1))
             return false;
         if ((x1 - x0).norm() <= delta)
         {

@@ -5,13 +5,13 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 #include <Eigen/QR>
 #include <ompl/base/Constraint.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorBounds.h>
 
 #include "singularis/planners/Chart.h"
+#include "singularis/solver/DenseLu.h"
 
 namespace singularis::planners
 {
@@ -90,6 +90,12 @@ namespace singularis::planners
             the constraint's tolerance. */
         bool psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const;
 
+        /** ψ_i(s) as above, with Newton started from `near` + Φ_i(s − ψ_i⁻¹(near)) instead of the
+            tangent point: a point of M close to ψ_i(s) (the previous point of a refined segment)
+            gives a start O(‖Δs‖²) from M rather than O(‖s‖²). */
+        bool psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, const Eigen::Ref<const Eigen::VectorXd> &near,
+                 Eigen::Ref<Eigen::VectorXd> x) const;
+
         /** The chart whose domain covers x (5.12): ψ_k⁻¹(x) ∈ P_k, with x close to T_{x_k}M;
             -1 if none does. */
         int owningChart(const Eigen::Ref<const Eigen::VectorXd> &x) const;
@@ -112,6 +118,13 @@ namespace singularis::planners
         class CentreIndex;
 
         bool tangentBasis(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::MatrixXd &basis) const;
+        /** An orthonormal basis of T_xM from the neighbouring chart's Φ_i: the columns of Z with
+            [F_x(x); Φ_iᵀ] Z = [0; I] span the null space of F_x, orthonormalised. One LU of the
+            Newton matrix (5.8) instead of a QR of F_xᵀ; false if that matrix is singular. */
+        bool tangentBasis(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::MatrixXd &parent,
+                          Eigen::MatrixXd &basis) const;
+        /** Newton (5.7)–(5.8) from x towards ψ_i(s), with tangentPoint_ = x_i + Φ_i s set. */
+        bool project(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const;
         int insertChart(const Eigen::VectorXd &x, Eigen::MatrixXd basis);
         void coordinate(int i, int j);
         std::vector<int> nearCharts(const Eigen::Ref<const Eigen::VectorXd> &x, double radius) const;
@@ -134,10 +147,11 @@ namespace singularis::planners
         mutable Eigen::VectorXd newtonStep_;
         mutable Eigen::VectorXd tangentPoint_;
         mutable Eigen::MatrixXd jacobian_;
-        mutable Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-        mutable Eigen::PartialPivLU<Eigen::MatrixXd> chordLu_;  ///< [F_x(x_i); Φ_iᵀ] of chordChart_
+        mutable solver::DenseLu lu_;
+        mutable solver::DenseLu chordLu_;  ///< [F_x(x_i); Φ_iᵀ] of chordChart_
         mutable int chordChart_ = -1;
         mutable Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
+        mutable Eigen::HouseholderQR<Eigen::MatrixXd> thinQr_;  ///< of Z, m×n
         Eigen::VectorXd parametersA_, parametersB_;  ///< coordinate() scratch
         Polytope::Workspace cutWorkspace_;
         std::vector<int> near_;
