@@ -39,7 +39,9 @@ namespace singularis::state_spaces
             return static_cast<unsigned>(f.system().numEquations() + extra + auxiliaryEquations);
         }
 
-        /** Widening of the domain box: a configuration exactly on a range end stays inside. */
+        /** Widening of the domain box, relative to each range's width: a configuration exactly on
+            a range end stays inside, and a narrow range (b of a 3-RPR in metres, |b| ≤ 3e-6)
+            keeps its meaning. */
         constexpr double kDomainMargin = 1e-9;
     }
 
@@ -96,7 +98,7 @@ namespace singularis::state_spaces
         {
             const double lo = i < variables_ ? system.variable(i).range.lo : auxiliary[i - variables_].first;
             const double hi = i < variables_ ? system.variable(i).range.hi : auxiliary[i - variables_].second;
-            const double margin = kDomainMargin * std::max(1.0, hi - lo);
+            const double margin = kDomainMargin * (hi > lo ? hi - lo : std::max(1.0, std::abs(lo)));
             bounds_.setLow(i, lo - margin);
             bounds_.setHigh(i, hi + margin);
         }
