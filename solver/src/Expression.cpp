@@ -9,6 +9,8 @@
 #include <unordered_map>
 #include <utility>
 
+#include "singularis/solver/IntegerPower.h"
+
 namespace singularis::solver
 {
     /** \brief Shared node of a non-constant expression, plus the simplifying constructors. */
@@ -39,19 +41,6 @@ namespace singularis::solver
 
     namespace
     {
-        /** \brief b^n for n >= 0 by repeated squaring. */
-        double integerPower(double b, int n)
-        {
-            double result = 1.0;
-            for (auto k = static_cast<unsigned>(n); k != 0; k >>= 1)
-            {
-                if ((k & 1U) != 0)
-                    result *= b;
-                b *= b;
-            }
-            return result;
-        }
-
         double applyFunction(Expression::Kind kind, double x)
         {
             if (kind == Expression::Kind::Sin)

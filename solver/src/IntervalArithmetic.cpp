@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cfloat>
 
+#include "singularis/solver/IntegerPower.h"
+
 namespace singularis::solver
 {
     namespace
@@ -33,18 +35,6 @@ namespace singularis::solver
         double widenUp(double x, int k)
         {
             return x + std::abs(x) * (k * DBL_EPSILON) + DBL_TRUE_MIN;
-        }
-
-        double integerPower(double b, int n)
-        {
-            double result = 1.0;
-            for (auto k = static_cast<unsigned>(n); k != 0; k >>= 1)
-            {
-                if ((k & 1U) != 0)
-                    result *= b;
-                b *= b;
-            }
-            return result;
         }
 
         /** \brief True if some phase + 2kπ lies in [lo, hi], with a tolerance that errs towards
