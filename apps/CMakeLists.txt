@@ -1,6 +1,7 @@
 add_executable(singularis
   singularis.cpp
   src/CheckCommand.cpp
+  src/CommandLine.cpp
   src/SolveConfigCommand.cpp
   src/OutputFile.cpp
   src/InterruptWatcher.cpp

@@ -16,6 +16,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "OutputFile.h"
 #include "singularis/benchmarking/BenchmarkConfig.h"
@@ -48,24 +49,6 @@ namespace singularis::apps
                 throw UsageError{e.what()};
             }
             return registry;
-        }
-
-        po::variables_map parse(const std::vector<std::string> &args, const po::options_description &options,
-                                const char *positional, const std::string &usage)
-        {
-            po::positional_options_description p;
-            p.add(positional, 1);
-            po::variables_map vm;
-            try
-            {
-                po::store(po::command_line_parser(args).options(options).positional(p).run(), vm);
-                po::notify(vm);
-            }
-            catch (const po::error &e)
-            {
-                throw UsageError{std::string(e.what()) + "\n" + usage};
-            }
-            return vm;
         }
 
         /** Fails before any run when the folder of `path` does not exist. */
@@ -181,7 +164,7 @@ namespace singularis::apps
             "run-count", po::value<unsigned>(), "runs per planner (overrides the config)")(
             "time-limit", po::value<double>(), "seconds per run (overrides the config)")(
             "output", po::value<std::string>(), "log file (overrides the config)")("quiet", "no progress");
-        const po::variables_map vm = parse(args, options, "config", usage);
+        const po::variables_map vm = parseCommandLine(args, options, "config", usage);
         const plugins::PluginRegistry registry = pluginRegistry(vm["plugin-dir"].as<std::vector<std::string>>());
         benchmarking::BenchmarkConfig config = benchmarking::loadBenchmarkConfig(vm["config"].as<std::string>(), registry);
         if (vm.count("run-count"))
@@ -278,7 +261,7 @@ namespace singularis::apps
             "seed", po::value<unsigned>()->default_value(1), "OMPL's random seed")(
             "plugin-dir", po::value<std::vector<std::string>>()->default_value({}, ""), "folder of plugins (*.so)")(
             "no-report", "only the logs: no competition.db and ranking.md")("quiet", "no progress");
-        const po::variables_map vm = parse(args, options, "problems", usage);
+        const po::variables_map vm = parseCommandLine(args, options, "problems", usage);
         const unsigned runCount = vm["run-count"].as<unsigned>();
         const double timeLimit = vm["time-limit"].as<double>();
         if (runCount == 0 || !(timeLimit > 0.0))

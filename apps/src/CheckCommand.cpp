@@ -4,6 +4,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/JointFormulation.h"
@@ -54,18 +55,7 @@ namespace singularis::apps
     {
         po::options_description options("singularis check FILE.yaml");
         options.add_options()("file", po::value<std::string>()->required(), "mechanism file");
-        po::positional_options_description positional;
-        positional.add("file", 1);
-        po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError{std::string(e.what()) + "\nusage: singularis check FILE.yaml"};
-        }
+        const po::variables_map vm = parseCommandLine(args, options, "file", "usage: singularis check FILE.yaml");
 
         if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))
             return checkHexapod(vm["file"].as<std::string>());

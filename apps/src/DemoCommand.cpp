@@ -6,6 +6,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "InterruptWatcher.h"
 #include "OutputFile.h"
@@ -44,16 +45,7 @@ namespace singularis::apps
             "time-limit", po::value<double>()->default_value(120.0), "seconds for each of the two computations")(
             "threads", po::value<int>()->default_value(1), "solver threads")(
             "out-dir", po::value<std::string>()->default_value("singularis-demo"), "where the files go");
-        po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(args).options(options).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError{std::string(e.what()) + "\n" + usage};
-        }
+        const po::variables_map vm = parseCommandLine(args, options, nullptr, usage);
         const double sigma = vm["sigma"].as<double>(), timeLimit = vm["time-limit"].as<double>();
         if (!(sigma > 0.0))
             throw UsageError{std::string("--sigma must be positive\n") + usage};

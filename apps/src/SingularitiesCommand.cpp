@@ -16,6 +16,7 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "InterruptWatcher.h"
 #include "SingularitiesCommand.h"
@@ -153,22 +154,14 @@ namespace singularis::apps
             ("html", po::value<std::string>(), "3-D viewer (with 3 --plot names; default: the SVG path with .html)")
             ("quiet", "no progress on stderr");
         // clang-format on
-        po::positional_options_description positional;
-        positional.add("file", 1);
-        po::variables_map vm;
+        const po::variables_map vm = parseCommandLine(args, options, "file", kUsage);
         mechanisms::SingularitySet set{};
         std::map<std::string, double> fixed;
         std::vector<std::string> plotNames;
         try
         {
-            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-            po::notify(vm);
             set = mechanisms::parseSingularitySet(vm["set"].as<std::string>());
             fixed = mechanisms::parseAssignments(vm["fix"].as<std::string>());
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError{std::string(e.what()) + "\n" + kUsage};
         }
         catch (const std::invalid_argument &e)
         {

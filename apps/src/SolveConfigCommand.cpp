@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "OutputFile.h"
 #include "singularis/mechanisms/Kinematics.h"
@@ -22,20 +23,12 @@ namespace singularis::apps
             "named coordinates to fix, name=value,... (the inputs: forward kinematics; the outputs: inverse kinematics)")(
             "seed", po::value<std::string>()->default_value(""),
             "named coordinates of a nearby configuration, name=value,... (default: the file's seed)");
-        po::positional_options_description positional;
-        positional.add("file", 1);
-        po::variables_map vm;
+        const po::variables_map vm = parseCommandLine(args, options, "file", usage);
         std::map<std::string, double> fixed, seed;
         try
         {
-            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-            po::notify(vm);
             fixed = mechanisms::parseAssignments(vm["inputs"].as<std::string>());
             seed = mechanisms::parseAssignments(vm["seed"].as<std::string>());
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError{std::string(e.what()) + "\n" + usage};
         }
         catch (const std::invalid_argument &e)
         {

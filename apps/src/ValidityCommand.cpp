@@ -4,6 +4,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <nlohmann/json.hpp>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "OutputFile.h"
 #include "singularis/mechanisms/Kinematics.h"
@@ -25,20 +26,12 @@ namespace singularis::apps
             "coords", po::value<std::string>()->default_value(""),
             "named coordinates of the configuration, name=value,... (the rest completed by Newton)")(
             "seed", po::value<std::string>()->default_value(""), "named coordinates of a nearby configuration");
-        po::positional_options_description positional;
-        positional.add("file", 1);
-        po::variables_map vm;
+        const po::variables_map vm = parseCommandLine(args, options, "file", usage);
         std::map<std::string, double> coords, seed;
         try
         {
-            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-            po::notify(vm);
             coords = mechanisms::parseAssignments(vm["coords"].as<std::string>());
             seed = mechanisms::parseAssignments(vm["seed"].as<std::string>());
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError{std::string(e.what()) + "\n" + usage};
         }
         catch (const std::invalid_argument &e)
         {

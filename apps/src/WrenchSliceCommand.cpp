@@ -4,6 +4,7 @@
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "OutputFile.h"
 #include "singularis/mechanisms/HexapodFile.h"
@@ -47,16 +48,12 @@ namespace singularis::apps
             "fix", po::value<std::string>()->default_value(""), "the other four pose coordinates")(
             "resolution", po::value<int>()->default_value(200), "cells per axis")(
             "svg", po::value<std::string>()->required(), "output");
-        po::positional_options_description positional;
-        positional.add("file", 1);
-        po::variables_map vm;
+        const po::variables_map vm = parseCommandLine(args, options, "file", usage);
         std::vector<int> axes;
         std::vector<std::pair<double, double>> ranges;
         mechanisms::Vector6d pose = mechanisms::Vector6d::Zero();
         try
         {
-            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-            po::notify(vm);
             std::stringstream a(vm["axes"].as<std::string>()), r(vm["range"].as<std::string>());
             for (std::string item; std::getline(a, item, ',');)
                 axes.push_back(poseIndex(item));
@@ -79,10 +76,6 @@ namespace singularis::apps
                 throw UsageError{"--fix must give the four pose coordinates that are not --axes"};
             if (vm["resolution"].as<int>() < 2 || vm["resolution"].as<int>() > 2000)
                 throw UsageError{"--resolution must be between 2 and 2000"};
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError{std::string(e.what()) + "\n" + usage};
         }
         catch (const std::invalid_argument &e)
         {

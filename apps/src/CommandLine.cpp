@@ -1,0 +1,27 @@
+#include "CommandLine.h"
+
+#include "Commands.h"
+
+namespace po = boost::program_options;
+
+namespace singularis::apps
+{
+    po::variables_map parseCommandLine(const std::vector<std::string> &args, const po::options_description &options,
+                                       const char *positional, const std::string &usage)
+    {
+        po::positional_options_description p;
+        if (positional != nullptr)
+            p.add(positional, 1);
+        po::variables_map vm;
+        try
+        {
+            po::store(po::command_line_parser(args).options(options).positional(p).run(), vm);
+            po::notify(vm);
+        }
+        catch (const po::error &e)
+        {
+            throw UsageError{std::string(e.what()) + "\n" + usage};
+        }
+        return vm;
+    }
+}
