@@ -8,6 +8,7 @@ add_library(singularis_planners
   src/AtlasAStar.cpp
   src/AtlasGBF.cpp
   src/ClearancePenalty.cpp
+  src/PlannerSettings.cpp
   src/PlanningProblem.cpp
   src/PlanningContext.cpp
   src/HexapodCosts.cpp

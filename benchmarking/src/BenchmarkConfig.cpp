@@ -77,19 +77,7 @@ namespace singularis::benchmarking
             list is comma-separated, `planner:` is a list of names or `{name: {parameter: value}}`. */
         std::vector<ConfigEntry> yamlEntries(const std::string &path)
         {
-            YAML::Node root;
-            try
-            {
-                root = YAML::LoadFile(path);
-            }
-            catch (const YAML::BadFile &)
-            {
-                throw mechanisms::InputError(path, 0, 0, "cannot read the file");
-            }
-            catch (const YAML::ParserException &e)
-            {
-                throw mechanisms::InputError(path, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg);
-            }
+            const YAML::Node root = mechanisms::loadYamlFile(path);
             const mechanisms::YamlReader in(path);
             in.map(root, "a benchmark config (a map with 'problem', 'benchmark' and 'planner')");
             in.checkKeys(root, {"problem", "benchmark", "planner"}, "a benchmark config");

@@ -3,8 +3,6 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "singularis/mechanisms/InputError.h"
-
 namespace singularis::mechanisms
 {
     namespace
@@ -154,18 +152,7 @@ namespace singularis::mechanisms
     {
         HexapodFile file;
         file.path = path;
-        try
-        {
-            file.root = YAML::LoadFile(path);
-        }
-        catch (const YAML::BadFile &)
-        {
-            throw InputError(path, 0, 0, "cannot read the file");
-        }
-        catch (const YAML::ParserException &e)
-        {
-            throw InputError(path, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg);
-        }
+        file.root = loadYamlFile(path);
         YamlReader in(path);
         const YAML::Node &root = file.root;
         in.map(root, "a hexapod file");

@@ -229,18 +229,7 @@ namespace singularis::mechanisms
     {
         MechanismFile file;
         file.path = path;
-        try
-        {
-            file.root = YAML::LoadFile(path);
-        }
-        catch (const YAML::BadFile &)
-        {
-            throw InputError(path, 0, 0, "cannot read the file");
-        }
-        catch (const YAML::ParserException &e)
-        {
-            throw InputError(path, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg);
-        }
+        file.root = loadYamlFile(path);
         YamlReader in(path);
         const YAML::Node &root = file.root;
         if (!root.IsMap())

@@ -30,6 +30,22 @@ namespace singularis::mechanisms
         return s;
     }
 
+    YAML::Node loadYamlFile(const std::string &path)
+    {
+        try
+        {
+            return YAML::LoadFile(path);
+        }
+        catch (const YAML::BadFile &)
+        {
+            throw InputError(path, 0, 0, "cannot read the file");
+        }
+        catch (const YAML::ParserException &e)
+        {
+            throw InputError(path, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg);
+        }
+    }
+
     YamlReader::YamlReader(std::string file) : file_(std::move(file))
     {
     }

@@ -6,9 +6,6 @@
 
 #include <Eigen/QR>
 #include <ompl/base/ConstrainedSpaceInformation.h>
-#include <ompl/base/spaces/constraint/AtlasStateSpace.h>
-#include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
-#include <ompl/base/spaces/constraint/TangentBundleStateSpace.h>
 
 #include "singularis/mechanisms/InputError.h"
 #include "singularis/mechanisms/WrenchFeasibility.h"
@@ -20,14 +17,6 @@ namespace singularis::planners
     namespace
     {
         const std::vector<std::string> kPoseNames = {"x", "y", "z", "phi", "theta", "sigma"};
-
-        double positive(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &what)
-        {
-            const double v = in.number(node, what);
-            if (!(v > 0.0))
-                in.fail(node, "expected " + what + " as a positive number");
-            return v;
-        }
 
         /** name → value of a start, goal or seed map, names among `names`. */
         std::map<int, double> values(const mechanisms::YamlReader &in, const YAML::Node &node,
@@ -92,6 +81,13 @@ namespace singularis::planners
         }
     }
 
+    HexapodPlanningProblem::HexapodPlanningProblem()
+    {
+        radius = 10.0;
+        epsilon = 5.0;
+        delta = 5.0;
+    }
+
     std::vector<std::string> HexapodPlanningProblem::coordinateNames() const
     {
         std::vector<std::string> names = kPoseNames;
@@ -149,13 +145,13 @@ namespace singularis::planners
         p.domain.forceMargin = 0.01 * narrowest;
         if (const YAML::Node n = planning["length_margin"])
         {
-            p.domain.lengthMargin = positive(in, n, "'length_margin'");
+            p.domain.lengthMargin = readPositive(in, n, "'length_margin'");
             if (!(2.0 * p.domain.lengthMargin < shortest))
                 in.fail(n, "expected 'length_margin' below half the narrowest length range");
         }
         if (const YAML::Node n = planning["force_margin"])
         {
-            p.domain.forceMargin = positive(in, n, "'force_margin'");
+            p.domain.forceMargin = readPositive(in, n, "'force_margin'");
             if (!(2.0 * p.domain.forceMargin < narrowest))
                 in.fail(n, "expected 'force_margin' below half the narrowest force range");
         }
@@ -207,7 +203,7 @@ namespace singularis::planners
             in.checkKeys(arc, {"center", "radius"}, "'sphere_arc'");
             p.cost = HexapodCost::SphereArc;
             p.sphereCentre = in.vector(in.require(arc, "center", "'sphere_arc'"), 3, "the sphere centre r_c");
-            p.sphereRadius = positive(in, in.require(arc, "radius", "'sphere_arc'"), "the sphere radius r_s");
+            p.sphereRadius = readPositive(in, in.require(arc, "radius", "'sphere_arc'"), "the sphere radius r_s");
         }
         else if (costNode)
         {
@@ -221,48 +217,7 @@ namespace singularis::planners
                                       "' (expected euclidean, so3_geodesic or {sphere_arc: {center: [x, y, z], radius: r}})");
         }
 
-        if (const YAML::Node n = planning["planner"])
-            p.planner = in.string(n, "'planner'");
-        if (const YAML::Node n = planning["time_limit"])
-            p.timeLimit = positive(in, n, "'time_limit' (seconds)");
-        if (const YAML::Node n = planning["r"])
-            p.radius = positive(in, n, "'r'");
-        if (const YAML::Node n = planning["epsilon"])
-            p.epsilon = positive(in, n, "'epsilon'");
-        if (const YAML::Node n = planning["alpha"])
-        {
-            p.alpha = positive(in, n, "'alpha' (radians)");
-            if (!(p.alpha < M_PI / 2.0))
-                in.fail(n, "expected 'alpha' below pi/2");
-        }
-        if (const YAML::Node n = planning["delta"])
-            p.delta = positive(in, n, "'delta'");
-        if (const YAML::Node n = planning["max_charts"])
-        {
-            const long charts = in.integer(n, "'max_charts'");
-            if (charts < 2 || charts > 100000000)
-                in.fail(n, "expected 'max_charts' between 2 and 100000000");
-            p.maxCharts = static_cast<unsigned>(charts);
-        }
-        if (const YAML::Node n = planning["full_atlas"])
-            p.fullAtlas = in.boolean(n, "'full_atlas'");
-        if (const YAML::Node n = planning["space"])
-        {
-            p.space = in.string(n, "'space'");
-            if (p.space != "atlas" && p.space != "projected" && p.space != "tangent_bundle")
-                in.fail(n, "unknown space '" + p.space + "' (expected atlas, projected or tangent_bundle)");
-        }
-        if (const YAML::Node n = planning["parameters"])
-        {
-            in.map(n, "'parameters' (planner parameter: value)");
-            for (const auto &kv : n)
-            {
-                const std::string name = in.identifier(kv.first, "a planner parameter name");
-                if (!kv.second.IsScalar())
-                    in.fail(kv.second, "expected the value of planner parameter '" + name + "' as a scalar");
-                p.parameters.push_back({name, kv.second.Scalar(), kv.second.Mark().line + 1, kv.second.Mark().column + 1});
-            }
-        }
+        readPlannerSettings(in, planning, p);
 
         // The queries: completed by (6.14)–(6.15), then lifted to M and checked against D.
         const state_spaces::WrenchFeasibleConstraint probe(h, p.pose, p.domain);
@@ -303,7 +258,6 @@ namespace singularis::planners
 
     HexapodPlanningContext makeHexapodPlanningContext(const HexapodPlanningProblem &problem, ConstrainedSpaceType type)
     {
-        namespace ob = ompl::base;
         HexapodPlanningContext c;
         c.constraint = std::make_shared<state_spaces::WrenchFeasibleConstraint>(problem.file.hexapod, problem.pose,
                                                                                 problem.domain);
@@ -313,49 +267,15 @@ namespace singularis::planners
         c.constraint->project(c.start);
         c.constraint->project(c.goal);
 
-        const auto ambient = c.constraint->createAmbientSpace();
-        std::shared_ptr<ob::ConstrainedStateSpace> space;
-        ob::SpaceInformationPtr si;
-        switch (type)
-        {
-            case ConstrainedSpaceType::Projected:
-                space = std::make_shared<ob::ProjectedStateSpace>(ambient, c.constraint);
-                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
-                break;
-            case ConstrainedSpaceType::Atlas:
-                space = std::make_shared<ob::AtlasStateSpace>(ambient, c.constraint);
-                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
-                break;
-            case ConstrainedSpaceType::TangentBundle:
-                space = std::make_shared<ob::TangentBundleStateSpace>(ambient, c.constraint);
-                si = std::make_shared<ob::TangentBundleSpaceInformation>(space);
-                break;
-        }
         // OMPL 1.5 also passes delta to setStateValidityCheckingResolution(), a fraction of the
         // extent that must stay below 1: lengths in mm need the cap (the atlas planners refine with
         // their own delta).
-        space->setDelta(std::min(problem.delta, 0.5));
-        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
-        {
-            atlas->setRho(problem.radius);
-            atlas->setEpsilon(problem.epsilon);
-            atlas->setAlpha(problem.alpha);
-        }
-        space->setup();
-        c.setup = std::make_shared<ompl::geometric::SimpleSetup>(si);
+        c.setup = makeConstrainedSetup(c.constraint->createAmbientSpace(), c.constraint, type, problem,
+                                       std::min(problem.delta, 0.5), c.start, c.goal);
         const std::shared_ptr<const state_spaces::WrenchFeasibleConstraint> constraint = c.constraint;
-        c.setup->setStateValidityChecker([constraint](const ob::State *s) {
-            return constraint->inDomain(*s->as<ob::ConstrainedStateSpace::StateType>());
+        c.setup->setStateValidityChecker([constraint](const ompl::base::State *s) {
+            return constraint->inDomain(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
         });
-        ob::ScopedState<> s(space), g(space);
-        s->as<ob::ConstrainedStateSpace::StateType>()->copy(c.start);
-        g->as<ob::ConstrainedStateSpace::StateType>()->copy(c.goal);
-        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
-        {
-            atlas->anchorChart(s.get());
-            atlas->anchorChart(g.get());
-        }
-        c.setup->setStartAndGoalStates(s, g);
         return c;
     }
 

@@ -17,9 +17,53 @@
 
 namespace singularis::planners
 {
-    PlanningContext makePlanningContext(const PlanningProblem &problem, ConstrainedSpaceType type)
+    std::shared_ptr<ompl::geometric::SimpleSetup> makeConstrainedSetup(
+        const std::shared_ptr<ompl::base::StateSpace> &ambient, const std::shared_ptr<ompl::base::Constraint> &constraint,
+        ConstrainedSpaceType type, const PlannerSettings &settings, double delta, const Eigen::VectorXd &start,
+        const Eigen::VectorXd &goal)
     {
         namespace ob = ompl::base;
+        std::shared_ptr<ob::ConstrainedStateSpace> space;
+        ob::SpaceInformationPtr si;
+        switch (type)
+        {
+            case ConstrainedSpaceType::Projected:
+                space = std::make_shared<ob::ProjectedStateSpace>(ambient, constraint);
+                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+                break;
+            case ConstrainedSpaceType::Atlas:
+                space = std::make_shared<ob::AtlasStateSpace>(ambient, constraint);
+                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
+                break;
+            case ConstrainedSpaceType::TangentBundle:
+                space = std::make_shared<ob::TangentBundleStateSpace>(ambient, constraint);
+                si = std::make_shared<ob::TangentBundleSpaceInformation>(space);
+                break;
+        }
+        space->setDelta(delta);
+        auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get());
+        if (atlas)
+        {
+            atlas->setRho(settings.radius);
+            atlas->setEpsilon(settings.epsilon);
+            atlas->setAlpha(settings.alpha);
+        }
+        space->setup();
+        auto setup = std::make_shared<ompl::geometric::SimpleSetup>(si);
+        ob::ScopedState<> s(space), g(space);
+        s->as<ob::ConstrainedStateSpace::StateType>()->copy(start);
+        g->as<ob::ConstrainedStateSpace::StateType>()->copy(goal);
+        if (atlas)
+        {
+            atlas->anchorChart(s.get());
+            atlas->anchorChart(g.get());
+        }
+        setup->setStartAndGoalStates(s, g);
+        return setup;
+    }
+
+    PlanningContext makePlanningContext(const PlanningProblem &problem, ConstrainedSpaceType type)
+    {
         PlanningContext c;
         if (problem.avoid)
             c.constraint = std::make_shared<state_spaces::SingularityFreeConstraint>(problem.file.formulation, problem.bMax,
@@ -35,46 +79,12 @@ namespace singularis::planners
         if (problem.avoid)
             c.branch = c.constraint->determinant(c.start.head(c.constraint->configurationDimension())) > 0.0 ? 1 : -1;
 
-        const auto ambient = c.constraint->createAmbientSpace();
-        std::shared_ptr<ob::ConstrainedStateSpace> space;
-        ob::SpaceInformationPtr si;
-        switch (type)
-        {
-            case ConstrainedSpaceType::Projected:
-                space = std::make_shared<ob::ProjectedStateSpace>(ambient, c.constraint);
-                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
-                break;
-            case ConstrainedSpaceType::Atlas:
-                space = std::make_shared<ob::AtlasStateSpace>(ambient, c.constraint);
-                si = std::make_shared<ob::ConstrainedSpaceInformation>(space);
-                break;
-            case ConstrainedSpaceType::TangentBundle:
-                space = std::make_shared<ob::TangentBundleStateSpace>(ambient, c.constraint);
-                si = std::make_shared<ob::TangentBundleSpaceInformation>(space);
-                break;
-        }
-        space->setDelta(problem.delta);
-        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
-        {
-            atlas->setRho(problem.radius);
-            atlas->setEpsilon(problem.epsilon);
-            atlas->setAlpha(problem.alpha);
-        }
-        space->setup();
-        c.setup = std::make_shared<ompl::geometric::SimpleSetup>(si);
-        c.setup->setStateValidityChecker(std::make_shared<state_spaces::DomainValidityChecker>(si, c.constraint, c.branch));
-        ob::ScopedState<> s(space), g(space);
-        s->as<ob::ConstrainedStateSpace::StateType>()->copy(c.start);
-        g->as<ob::ConstrainedStateSpace::StateType>()->copy(c.goal);
-        if (auto *atlas = dynamic_cast<ob::AtlasStateSpace *>(space.get()))
-        {
-            atlas->anchorChart(s.get());
-            atlas->anchorChart(g.get());
-        }
-        c.setup->setStartAndGoalStates(s, g);
+        c.setup = makeConstrainedSetup(c.constraint->createAmbientSpace(), c.constraint, type, problem, problem.delta,
+                                       c.start, c.goal);
+        c.setup->setStateValidityChecker(std::make_shared<state_spaces::DomainValidityChecker>(
+            c.setup->getSpaceInformation(), c.constraint, c.branch));
         return c;
     }
-
     void configurePlanner(ompl::base::Planner &planner, const PlanningProblem &problem, const PlanningContext &context)
     {
         if (auto *atlas = dynamic_cast<AtlasPlanner *>(&planner))

@@ -28,14 +28,6 @@ namespace singularis::planners
             return values;
         }
 
-        double positive(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &what)
-        {
-            const double v = in.number(node, what);
-            if (!(v > 0.0))
-                in.fail(node, "expected " + what + " as a positive number");
-            return v;
-        }
-
         /** Newton completion of a query configuration; fails at `node` when it does not converge. */
         Eigen::VectorXd complete(const mechanisms::YamlReader &in, const YAML::Node &node, const PlanningProblem &p,
                                  const std::map<std::string, double> &given, const std::map<std::string, double> &seed,
@@ -119,61 +111,20 @@ namespace singularis::planners
                 (*p.avoid != state_spaces::Avoid::Forward && !f.hasOutputs()))
                 in.fail(avoidNode ? avoidNode : planning, "avoiding " + avoid + " singularities needs " +
                                                               (f.hasInputs() ? "outputs" : "inputs") + " in the mechanism");
-            p.bMax = positive(in, in.require(planning, "b_max", "'planning' with avoidance"), "'b_max'");
+            p.bMax = readPositive(in, in.require(planning, "b_max", "'planning' with avoidance"), "'b_max'");
         }
         else if (planning["b_max"])
             in.fail(planning["b_max"], "'b_max' needs avoidance ('avoid: none' plans on C)");
 
-        if (const YAML::Node n = planning["planner"])
-            p.planner = in.string(n, "'planner'");
-        if (const YAML::Node n = planning["time_limit"])
-            p.timeLimit = positive(in, n, "'time_limit' (seconds)");
-        if (const YAML::Node n = planning["r"])
-            p.radius = positive(in, n, "'r'");
-        if (const YAML::Node n = planning["epsilon"])
-            p.epsilon = positive(in, n, "'epsilon'");
-        if (const YAML::Node n = planning["alpha"])
-        {
-            p.alpha = positive(in, n, "'alpha' (radians)");
-            if (!(p.alpha < M_PI / 2.0))
-                in.fail(n, "expected 'alpha' below pi/2");
-        }
-        if (const YAML::Node n = planning["delta"])
-            p.delta = positive(in, n, "'delta'");
-        if (const YAML::Node n = planning["max_charts"])
-        {
-            const long charts = in.integer(n, "'max_charts'");
-            if (charts < 2 || charts > 100000000)
-                in.fail(n, "expected 'max_charts' between 2 and 100000000");
-            p.maxCharts = static_cast<unsigned>(charts);
-        }
-        if (const YAML::Node n = planning["full_atlas"])
-            p.fullAtlas = in.boolean(n, "'full_atlas'");
+        readPlannerSettings(in, planning, p);
         if (const YAML::Node n = planning["collision_penalty"])
         {
             in.map(n, "'collision_penalty' ({weight: w, clearance: d0})");
             in.checkKeys(n, {"weight", "clearance"}, "'collision_penalty'");
-            p.clearancePenalty = ClearancePenalty{positive(in, in.require(n, "weight", "'collision_penalty'"), "'weight'"),
-                                                  positive(in, in.require(n, "clearance", "'collision_penalty'"), "'clearance'")};
+            p.clearancePenalty = ClearancePenalty{readPositive(in, in.require(n, "weight", "'collision_penalty'"), "'weight'"),
+                                                  readPositive(in, in.require(n, "clearance", "'collision_penalty'"), "'clearance'")};
             if (mechanisms::loadGeometry(p.file).empty())
                 in.fail(n, "'collision_penalty' needs link 'geometry' or 'world: obstacles' in a joint-form mechanism");
-        }
-        if (const YAML::Node n = planning["space"])
-        {
-            p.space = in.string(n, "'space'");
-            if (p.space != "atlas" && p.space != "projected" && p.space != "tangent_bundle")
-                in.fail(n, "unknown space '" + p.space + "' (expected atlas, projected or tangent_bundle)");
-        }
-        if (const YAML::Node n = planning["parameters"])
-        {
-            in.map(n, "'parameters' (planner parameter: value)");
-            for (const auto &kv : n)
-            {
-                const std::string name = in.identifier(kv.first, "a planner parameter name");
-                if (!kv.second.IsScalar())
-                    in.fail(kv.second, "expected the value of planner parameter '" + name + "' as a scalar");
-                p.parameters.push_back({name, kv.second.Scalar(), kv.second.Mark().line + 1, kv.second.Mark().column + 1});
-            }
         }
         if (const YAML::Node n = planning["plot"])
         {

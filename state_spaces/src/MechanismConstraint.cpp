@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "singularis/state_spaces/MinimumNormProjection.h"
+
 namespace singularis::state_spaces
 {
     std::string toString(Avoid avoid)
@@ -109,20 +111,7 @@ namespace singularis::state_spaces
 
     bool MechanismConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const
     {
-        for (unsigned iteration = 0;; ++iteration)
-        {
-            function(x, projectF_);
-            const double norm = projectF_.norm();
-            if (!std::isfinite(norm))
-                return false;
-            if (norm <= tolerance_)
-                return true;
-            if (iteration == maxIterations_)
-                return false;
-            jacobian(x, projectJ_);
-            const Eigen::PartialPivLU<Eigen::MatrixXd> lu(projectJ_ * projectJ_.transpose());
-            x -= projectJ_.transpose() * lu.solve(projectF_);
-        }
+        return projectMinimumNorm(*this, x, projectF_, projectJ_);
     }
 
     double MechanismConstraint::determinant(const Eigen::Ref<const Eigen::VectorXd> &q) const

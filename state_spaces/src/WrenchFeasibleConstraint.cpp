@@ -5,6 +5,8 @@
 
 #include <Eigen/LU>
 
+#include "singularis/state_spaces/MinimumNormProjection.h"
+
 namespace singularis::state_spaces
 {
     namespace
@@ -299,20 +301,7 @@ namespace singularis::state_spaces
 
     bool WrenchFeasibleConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const
     {
-        for (unsigned iteration = 0;; ++iteration)
-        {
-            function(x, projectF_);
-            const double norm = projectF_.norm();
-            if (!std::isfinite(norm))
-                return false;
-            if (norm <= tolerance_)
-                return true;
-            if (iteration == maxIterations_)
-                return false;
-            jacobian(x, projectJ_);
-            const Eigen::PartialPivLU<Eigen::MatrixXd> lu(projectJ_ * projectJ_.transpose());
-            x -= projectJ_.transpose() * lu.solve(projectF_);
-        }
+        return projectMinimumNorm(*this, x, projectF_, projectJ_);
     }
 
     std::optional<Eigen::VectorXd> WrenchFeasibleConstraint::lift(const Vector6d &pose, const Eigen::VectorXd &omega) const

@@ -15,6 +15,10 @@ namespace singularis::mechanisms
     /** "a, b, c". */
     std::string joinNames(const std::vector<std::string> &items);
 
+    /** The YAML document at `path`; throws InputError "cannot read the file" (line 0) or
+        "malformed YAML: ..." at the parser's line and column. */
+    YAML::Node loadYamlFile(const std::string &path);
+
     /** Validating reader of one YAML document: every error it throws is an InputError naming
         file:line:column and what was expected. Scalars that stand for numbers may be literals or
         expressions of the file's `constants` and `pi`. Task sections of a mechanism file (planning,

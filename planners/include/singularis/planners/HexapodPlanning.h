@@ -10,6 +10,7 @@
 
 #include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/planners/AtlasPlanner.h"
+#include "singularis/planners/PlannerSettings.h"
 #include "singularis/planners/PlanningContext.h"
 #include "singularis/planners/PlanningProblem.h"
 #include "singularis/state_spaces/WrenchFeasibleConstraint.h"
@@ -26,26 +27,19 @@ namespace singularis::planners
 
     /** A wrench-feasible path-planning query on a hexapod: the `planning:` section of a hexapod
         file (docs/planning.md §6), start and goal completed to poses. */
-    struct HexapodPlanningProblem
+    struct HexapodPlanningProblem : PlannerSettings
     {
         mechanisms::HexapodFile file;
         state_spaces::PoseConstraints pose;        ///< `fixed` (6.14), `pose_parameters`, `pose_equations` (6.15)
         state_spaces::WrenchFeasibleDomain domain; ///< `domain`, `length_margin`, `force_margin`
         Eigen::VectorXd start;  ///< (x, y, z, φ, θ, σ, ω)
         Eigen::VectorXd goal;
-        std::string planner = "atlas_astar";
-        double timeLimit = 10.0;
-        double radius = 10.0;
-        double epsilon = 5.0;
-        double alpha = 0.39269908169872414;
-        double delta = 5.0;
-        unsigned maxCharts = 1000000;
-        bool fullAtlas = false;
-        std::string space = "projected";
         HexapodCost cost = HexapodCost::Euclidean;
         Eigen::Vector3d sphereCentre = Eigen::Vector3d::Zero();
         double sphereRadius = 0.0;
-        std::vector<PlannerParameter> parameters;
+
+        /** The planner settings with the hexapods' defaults: r 10, ε 5, δ 5 (lengths in mm). */
+        HexapodPlanningProblem();
 
         /** x, y, z, phi, theta, sigma, then the pose parameters. */
         std::vector<std::string> coordinateNames() const;

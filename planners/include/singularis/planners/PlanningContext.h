@@ -8,6 +8,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/SimpleSetup.h>
 
+#include "singularis/planners/PlannerSettings.h"
 #include "singularis/planners/PlanningProblem.h"
 #include "singularis/state_spaces/MechanismConstraint.h"
 
@@ -21,6 +22,15 @@ namespace singularis::planners
         Atlas,
         TangentBundle
     };
+
+    /** The constrained space of `type` over the constraint's ambient space, with OMPL's delta and
+        (on atlas spaces) rho = r, epsilon and alpha of `settings`, its space information, and a
+        SimpleSetup with `start` and `goal` (anchored as charts on atlas spaces). The caller sets
+        the validity checker. */
+    std::shared_ptr<ompl::geometric::SimpleSetup> makeConstrainedSetup(
+        const std::shared_ptr<ompl::base::StateSpace> &ambient, const std::shared_ptr<ompl::base::Constraint> &constraint,
+        ConstrainedSpaceType type, const PlannerSettings &settings, double delta, const Eigen::VectorXd &start,
+        const Eigen::VectorXd &goal);
 
     /** The OMPL objects of a planning problem. */
     struct PlanningContext

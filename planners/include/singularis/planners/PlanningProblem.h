@@ -9,19 +9,11 @@
 
 #include "singularis/mechanisms/MechanismFile.h"
 #include "singularis/planners/ClearancePenalty.h"
+#include "singularis/planners/PlannerSettings.h"
 #include "singularis/state_spaces/MechanismConstraint.h"
 
 namespace singularis::planners
 {
-    /** A planner parameter given by name in `planning: parameters:`, with where it was written. */
-    struct PlannerParameter
-    {
-        std::string name;
-        std::string value;
-        int line = 0;
-        int column = 0;
-    };
-
     /** A start or goal coordinate given outside the problem file (a benchmark config's
         `start.NAME`), with where it was written. */
     struct CoordinateOverride
@@ -42,7 +34,7 @@ namespace singularis::planners
 
     /** A path-planning query on a mechanism: the `planning:` section of a mechanism file
         (docs/planning.md), with the start and goal configurations completed by Newton. */
-    struct PlanningProblem
+    struct PlanningProblem : PlannerSettings
     {
         mechanisms::MechanismFile file;
         std::map<std::string, double> start;      ///< named coordinates fixed at the start
@@ -50,17 +42,7 @@ namespace singularis::planners
         std::map<std::string, double> fixed;      ///< named coordinates held along the path
         std::optional<state_spaces::Avoid> avoid; ///< none: plan on C (no avoidance)
         double bMax = 0.0;                        ///< |b| ≤ b_max (Sect. 5.2)
-        std::string planner = "atlas_astar";
-        double timeLimit = 10.0;                  ///< seconds
-        double radius = 0.25;                     ///< r
-        double epsilon = 0.25;                    ///< ε (5.10)
-        double alpha = 0.39269908169872414;       ///< π/8, tangent angle threshold (5.11)
-        double delta = 0.05;                      ///< path resolution
-        unsigned maxCharts = 1000000;
-        bool fullAtlas = false;
         std::optional<ClearancePenalty> clearancePenalty;  ///< `collision_penalty`: atlas planners' cost
-        std::string space = "projected";          ///< OMPL planners: atlas | projected | tangent_bundle
-        std::vector<PlannerParameter> parameters; ///< further planner parameters, by name
         std::vector<std::string> plot;            ///< two named coordinates for the SVG
         Eigen::VectorXd startConfiguration;       ///< q_s on C, satisfying `fixed`
         Eigen::VectorXd goalConfiguration;

@@ -65,7 +65,7 @@ namespace singularis::state_spaces
         using ompl::base::Constraint::project;
         void function(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> out) const override;
         void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const override;
-        /** Newton with minimum-norm steps, as MechanismConstraint::project. */
+        /** Newton with minimum-norm steps (projectMinimumNorm). */
         bool project(Eigen::Ref<Eigen::VectorXd> x) const override;
 
         /** The point of M over a pose and parameters ω, every other variable in closed form

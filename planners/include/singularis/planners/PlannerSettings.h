@@ -1,0 +1,45 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "singularis/mechanisms/YamlReader.h"
+
+namespace singularis::planners
+{
+    /** A planner parameter given by name in `planning: parameters:`, with where it was written. */
+    struct PlannerParameter
+    {
+        std::string name;
+        std::string value;
+        int line = 0;
+        int column = 0;
+    };
+
+    /** The planner keys of a `planning:` section shared by mechanism and hexapod problems
+        (docs/planning.md §2); the defaults are the mechanisms' (a hexapod problem sets its own). */
+    struct PlannerSettings
+    {
+        std::string planner = "atlas_astar";
+        double timeLimit = 10.0;                  ///< seconds
+        double radius = 0.25;                     ///< r
+        double epsilon = 0.25;                    ///< ε (5.10)
+        double alpha = 0.39269908169872414;       ///< π/8, tangent angle threshold (5.11)
+        double delta = 0.05;                      ///< path resolution
+        unsigned maxCharts = 1000000;
+        bool fullAtlas = false;
+        std::string space = "projected";          ///< OMPL planners: atlas | projected | tangent_bundle
+        std::vector<PlannerParameter> parameters; ///< further planner parameters, by name
+    };
+
+    /** A positive number at `node`; InputError "expected WHAT as a positive number" otherwise. */
+    double readPositive(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &what);
+
+    /** Reads `planner`, `time_limit`, `r`, `epsilon`, `alpha` (< π/2), `delta`, `max_charts`
+        (2 … 10⁸), `full_atlas`, `space` and `parameters` from `planning` into `settings`; absent
+        keys keep their values. Every bad value is an InputError at its node. */
+    void readPlannerSettings(const mechanisms::YamlReader &in, const YAML::Node &planning, PlannerSettings &settings);
+
+}
