@@ -1,6 +1,9 @@
 #include "singularis/mechanisms/Hexapod.h"
 
 #include <cmath>
+#include <stdexcept>
+
+#include <Eigen/LU>
 
 namespace singularis::mechanisms
 {
@@ -65,6 +68,20 @@ namespace singularis::mechanisms
         e.bottomLeftCorner<3, 3>() = R.transpose() * cross(origin).transpose();
         e.bottomRightCorner<3, 3>() = R.transpose();
         return e;
+    }
+
+    WrenchEllipsoid minkowskiSumBound(const WrenchEllipsoid &a, const WrenchEllipsoid &b)
+    {
+        if (a.frame != b.frame || (a.frame == WrenchFrame::Com && a.com != b.com))
+            throw std::invalid_argument("the two wrench ellipsoids of a Minkowski sum must be written in the same frame");
+        const Matrix6d Qa = a.shape.inverse(), Qb = b.shape.inverse();
+        const double beta = std::sqrt(Qa.trace() / Qb.trace());
+        const Matrix6d Q = (1.0 + 1.0 / beta) * Qa + (1.0 + beta) * Qb;
+        WrenchEllipsoid sum = a;
+        sum.center = a.center + b.center;
+        sum.shape = Q.inverse();
+        sum.shape = 0.5 * (sum.shape + sum.shape.transpose());  // exactly symmetric for the LLT of its users
+        return sum;
     }
 
     void Hexapod::wrenchFrame(const Eigen::Vector3d &p, const Eigen::Matrix3d &R, Eigen::Matrix3d &frameR,

@@ -1,5 +1,7 @@
 #include "singularis/mechanisms/HexapodFile.h"
 
+#include <stdexcept>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -37,45 +39,51 @@ namespace singularis::mechanisms
             return out;
         }
 
-        Matrix6d shape(const YamlReader &in, const YAML::Node &node)
+        /** E: a positive scalar (E = shape·I) or a symmetric positive-definite 6×6 matrix. `label`
+            names the ellipsoid in messages ("wrench" or "contact wrench"). */
+        Matrix6d shape(const YamlReader &in, const YAML::Node &node, const std::string &label)
         {
+            const std::string what = "the " + label + " 'shape'";
             Matrix6d E;
             if (node.IsScalar())
             {
-                const double s = in.number(node, "the wrench 'shape' (a positive scalar or a 6x6 matrix)");
+                const double s = in.number(node, what + " (a positive scalar or a 6x6 matrix)");
                 if (!(s > 0.0))
-                    in.fail(node, "expected the wrench 'shape' scalar to be positive (E = shape * I)");
+                    in.fail(node, "expected " + what + " scalar to be positive (E = shape * I)");
                 return s * Matrix6d::Identity();
             }
             if (!node.IsSequence() || node.size() != 6)
-                in.fail(node, "expected the wrench 'shape' as a positive scalar or a 6x6 matrix (six rows of six numbers)");
+                in.fail(node, "expected " + what + " as a positive scalar or a 6x6 matrix (six rows of six numbers)");
             for (int r = 0; r < 6; ++r)
             {
                 if (!node[r].IsSequence() || node[r].size() != 6)
-                    in.fail(node[r], "expected row " + std::to_string(r + 1) + " of the wrench 'shape' as a list of 6 numbers");
+                    in.fail(node[r], "expected row " + std::to_string(r + 1) + " of " + what + " as a list of 6 numbers");
                 for (int c = 0; c < 6; ++c)
-                    E(r, c) = in.number(node[r][c], "an entry of the wrench 'shape'");
+                    E(r, c) = in.number(node[r][c], "an entry of " + what);
             }
             if (!E.isApprox(E.transpose(), 1e-12))
-                in.fail(node, "expected the wrench 'shape' to be a symmetric matrix");
+                in.fail(node, "expected " + what + " to be a symmetric matrix");
             if (Eigen::SelfAdjointEigenSolver<Matrix6d>(E).eigenvalues().minCoeff() <= 0.0)
-                in.fail(node, "expected the wrench 'shape' to be positive definite");
+                in.fail(node, "expected " + what + " to be positive definite");
             return E;
         }
 
-        WrenchEllipsoid wrench(const YamlReader &in, const YAML::Node &node)
+        /** The ellipsoid of the `wrench` or `contact_wrench` key. */
+        WrenchEllipsoid wrench(const YamlReader &in, const YAML::Node &node, const std::string &key)
         {
-            in.map(node, "'wrench' ({center: [fx, fy, fz, mx, my, mz], shape: E, frame: base|platform|com})");
-            in.checkKeys(node, {"center", "shape", "frame", "com"}, "'wrench'");
+            const std::string label = key == "wrench" ? "wrench" : "contact wrench";
+            const std::string where = "'" + key + "'";
+            in.map(node, where + " ({center: [fx, fy, fz, mx, my, mz], shape: E, frame: base|platform|com})");
+            in.checkKeys(node, {"center", "shape", "frame", "com"}, where);
             WrenchEllipsoid w;
-            const YAML::Node center = in.require(node, "center", "'wrench'");
+            const YAML::Node center = in.require(node, "center", where);
             if (!center.IsSequence() || center.size() != 6)
-                in.fail(center, "expected the wrench 'center' as a list of 6 numbers (f; m)");
+                in.fail(center, "expected the " + label + " 'center' as a list of 6 numbers (f; m)");
             for (int i = 0; i < 6; ++i)
-                w.center[i] = in.number(center[i], "the wrench 'center'");
-            w.shape = shape(in, in.require(node, "shape", "'wrench'"));
+                w.center[i] = in.number(center[i], "the " + label + " 'center'");
+            w.shape = shape(in, in.require(node, "shape", where), label);
             const YAML::Node frame = node["frame"];
-            const std::string f = frame ? in.string(frame, "the wrench 'frame'") : "base";
+            const std::string f = frame ? in.string(frame, "the " + label + " 'frame'") : "base";
             if (f == "base")
                 w.frame = WrenchFrame::Base;
             else if (f == "platform")
@@ -83,7 +91,7 @@ namespace singularis::mechanisms
             else if (f == "com")
                 w.frame = WrenchFrame::Com;
             else
-                in.fail(frame, "unknown wrench frame '" + f + "' (expected base, platform or com)");
+                in.fail(frame, "unknown " + label + " frame '" + f + "' (expected base, platform or com)");
             if (const YAML::Node com = node["com"])
             {
                 if (w.frame != WrenchFrame::Com)
@@ -114,7 +122,7 @@ namespace singularis::mechanisms
         in.map(section, "'hexapod'");
         in.checkKeys(section,
                      {"legs", "units", "base_anchors", "platform_anchors", "length_limits", "force_limits", "wrench",
-                      "orientation"},
+                      "contact_wrench", "orientation"},
                      "'hexapod'");
         Hexapod h;
         const YAML::Node legs = in.require(section, "legs", "'hexapod'");
@@ -144,7 +152,21 @@ namespace singularis::mechanisms
             for (const auto &r : h.forceLimits)
                 if (r.lo < 0.0)
                     in.fail(forceNode, "cables only pull: expected non-negative tensions in 'force_limits'");
-        h.wrench = wrench(in, in.require(section, "wrench", "'hexapod'"));
+        h.wrench = wrench(in, in.require(section, "wrench", "'hexapod'"), "wrench");
+        if (const YAML::Node contact = section["contact_wrench"])
+        {
+            // Sect. 6.5: w = w_w + w_c lies in K_w ⊕ K_c, bounded by one ellipsoid in their common frame.
+            try
+            {
+                h.wrench = minkowskiSumBound(h.wrench, wrench(in, contact, "contact_wrench"));
+            }
+            catch (const std::invalid_argument &)
+            {
+                in.fail(contact["frame"] ? contact["frame"] : contact,
+                        "expected 'contact_wrench' in the frame of 'wrench' (the same 'frame' and 'com'): the "
+                        "Minkowski-sum bound is taken in one frame");
+            }
+        }
         return h;
     }
 

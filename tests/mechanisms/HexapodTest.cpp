@@ -1,8 +1,13 @@
 // The hexapod model of Sect. 6.1: the YAML section, tilt-and-torsion angles, the wrench frame
-// conversions (6.21)-(6.22) and the independent wrench-feasibility check.
+// conversions (6.21)-(6.22), the contact wrench's Minkowski-sum bound (Sect. 6.5) and the
+// independent wrench-feasibility check.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
 
 #include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/InputError.h"
@@ -104,6 +109,106 @@ TEST(WrenchTransform, MapsTheEllipsoidSurfaceOntoTheBaseFrameEllipsoid)
     }
 }
 
+TEST(MinkowskiSumBound, MatchesTheHandComputedMinimumTraceEllipsoid)  // Sect. 6.5
+{
+    WrenchEllipsoid w, c;
+    w.center << 0, 0, -5.886, 0, 0, 0;
+    w.shape = 4.0 * Matrix6d::Identity();  // Q_w = I/4, tr 1.5
+    c.center << 0.2, 0, -0.5, 0.1, 0, 0;
+    c.shape = Matrix6d::Identity();
+    c.shape(5, 5) = 0.25;  // Q_c = diag(1, 1, 1, 1, 1, 4), tr 9
+    const WrenchEllipsoid sum = minkowskiSumBound(w, c);
+    // β = sqrt(1.5 / 9) = 1/√6: Q_ii = (1 + √6)/4 + (1 + 1/√6) Q_c,ii.
+    const double r6 = std::sqrt(6.0);
+    const double q = (1.0 + r6) / 4.0, k = 1.0 + 1.0 / r6;
+    for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+            EXPECT_NEAR(sum.shape(i, j), i != j ? 0.0 : 1.0 / (q + k * (i == 5 ? 4.0 : 1.0)), 1e-14) << i << " " << j;
+    EXPECT_NEAR(sum.shape(0, 0), 0.44041, 1e-5);
+    EXPECT_NEAR(sum.shape(5, 5), 0.15396, 1e-5);
+    EXPECT_NEAR((sum.center - Vector6d((Vector6d() << 0.2, 0, -6.386, 0.1, 0, 0).finished())).norm(), 0.0, 1e-15);
+    // tr Q = (sqrt tr Q_w + sqrt tr Q_c)².
+    EXPECT_NEAR(sum.shape.inverse().trace(), std::pow(std::sqrt(1.5) + 3.0, 2), 1e-12);
+    c.frame = WrenchFrame::Platform;
+    EXPECT_THROW(minkowskiSumBound(w, c), std::invalid_argument);
+}
+
+TEST(MinkowskiSumBound, ContainsEverySumOfBoundaryPoints)
+{
+    std::mt19937 random(7);
+    std::normal_distribution<double> normal;
+    auto spd = [&] {
+        Matrix6d A;
+        for (int i = 0; i < 36; ++i)
+            A(i / 6, i % 6) = normal(random);
+        return Matrix6d(A * A.transpose() + 0.1 * Matrix6d::Identity());
+    };
+    auto unit = [&] {
+        Vector6d z;
+        for (int i = 0; i < 6; ++i)
+            z[i] = normal(random);
+        return Vector6d(z.normalized());
+    };
+    double worst = 0.0;
+    for (int trial = 0; trial < 20; ++trial)
+    {
+        WrenchEllipsoid w, c;
+        w.shape = spd();
+        c.shape = 30.0 * spd();
+        w.center = unit();
+        c.center = 3.0 * unit();
+        const WrenchEllipsoid sum = minkowskiSumBound(w, c);
+        const Eigen::LLT<Matrix6d> lw(w.shape), lc(c.shape);
+        for (int k = 0; k < 500; ++k)
+        {
+            // a point of ∂K_w plus a point of ∂K_c: (x − w0)ᵀ E (x − w0) = zᵀz = 1 with x − w0 = L⁻ᵀ z.
+            const Vector6d a = w.center + lw.matrixU().solve(unit());
+            const Vector6d b = c.center + lc.matrixU().solve(unit());
+            const Vector6d d = a + b - sum.center;
+            worst = std::max(worst, d.dot(sum.shape * d));
+        }
+        // The farthest point of the sum along a direction n: the sum of both support points Q n / sqrt(nᵀ Q n).
+        const Vector6d n = unit();
+        const Vector6d Qn = w.shape.inverse() * n, Pn = c.shape.inverse() * n;
+        const Vector6d extreme = Qn / std::sqrt(n.dot(Qn)) + Pn / std::sqrt(n.dot(Pn));
+        EXPECT_LE(extreme.dot(sum.shape * extreme), 1.0 + 1e-12);
+    }
+    EXPECT_LE(worst, 1.0 + 1e-12);
+    EXPECT_GT(worst, 0.2);  // the samples reach well out towards the bound
+}
+
+TEST(MinkowskiSumBound, IsTightOnTheAxesWhoseRatioIsBeta)
+{
+    // Aligned ellipsoids, semi-axes a_i = 1 and c = (1, √1.5, √0.5, 1, 1, 1): β = sqrt(6/6) = 1, and
+    // the bound's semi-axis sqrt(2 a_i² + 2 c_i²) equals the sum's a_i + c_i where c_i = a_i β.
+    WrenchEllipsoid w, c;
+    const Vector6d cAxes = (Vector6d() << 1, std::sqrt(1.5), std::sqrt(0.5), 1, 1, 1).finished();
+    c.shape = cAxes.cwiseAbs2().cwiseInverse().asDiagonal();
+    const WrenchEllipsoid sum = minkowskiSumBound(w, c);
+    for (int i = 0; i < 6; ++i)
+    {
+        const Vector6d extreme = (1.0 + cAxes[i]) * Vector6d::Unit(i);  // the sum's farthest point on axis i
+        const double form = extreme.dot(sum.shape * extreme);
+        if (i == 1 || i == 2)
+            EXPECT_LT(form, 1.0 - 1e-3) << i;  // c_i ≠ β a_i: the bound reaches beyond the sum
+        else
+            EXPECT_NEAR(form, 1.0, 1e-14) << i;
+    }
+    EXPECT_NEAR(1.0 / sum.shape(1, 1), 5.0, 1e-13);  // semi-axis² 2 + 3 > (1 + √1.5)² = 4.949
+}
+
+TEST(HexapodFile, ReadsTheContactWrenchAsTheBoundOfTheSum)
+{
+    const Hexapod h = loadHexapodFile(std::string(SINGULARIS_TEST_DATA_DIR) + "/hexacrane-contact.yaml").hexapod;
+    // Balls of radii 0.01 (E = 1e4 I) and sqrt(1e-5) (E = 1e5 I): the bound is the ball of radius
+    // 0.01 + 0.0031623, E = 5772.15 I.
+    const double radius = 0.01 + std::sqrt(1e-5);
+    EXPECT_NEAR((h.wrench.shape - Matrix6d::Identity() / (radius * radius)).norm(), 0.0, 1e-8);
+    EXPECT_NEAR(h.wrench.shape(0, 0), 5772.15, 0.01);
+    EXPECT_NEAR((h.wrench.center - (Vector6d() << 0, 0, -0.6 * 9.81 - 0.5, 0, 0, 0).finished()).norm(), 0.0, 1e-12);
+    EXPECT_EQ(h.wrench.frame, WrenchFrame::Com);
+}
+
 TEST(WrenchFeasibility, SymmetricPoseSharesTheWeightEquallyAndIsFeasible)
 {
     const Hexapod h = loadHexapodFile(kHexacrane).hexapod;
@@ -178,7 +283,8 @@ INSTANTIATE_TEST_SUITE_P(Files, BadHexapodInput,
                                            BadHexapod{"hexapod-shape-not-symmetric.yaml", 12, 52, "symmetric"},
                                            BadHexapod{"hexapod-com-missing.yaml", 12, 11, "needs 'com"},
                                            BadHexapod{"hexapod-unknown-frame.yaml", 12, 66, "unknown wrench frame"},
-                                           BadHexapod{"hexapod-unknown-key.yaml", 13, 3, "unknown key 'orientaton'"}));
+                                           BadHexapod{"hexapod-unknown-key.yaml", 13, 3, "unknown key 'orientaton'"},
+                                           BadHexapod{"hexapod-contact-frame.yaml", 13, 72, "in the frame of 'wrench'"}));
 
 TEST(WrenchFeasibility, ExactClassificationAgreesWithTheSampledCheck)  // Fig. 6.7's colours
 {

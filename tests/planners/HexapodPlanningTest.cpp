@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <sstream>
 
+#include <Eigen/LU>
 #include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
 #include <ompl/util/Console.h>
 
@@ -153,6 +155,49 @@ TEST(HexacraneSphere, PlansQ1ToQ2ToQ3)
         EXPECT_EQ(verify(p, result.states), "");
         EXPECT_NEAR((result.states.back().head<6>() - to.head<6>()).norm(), 0.0, 1e-6);
     }
+}
+
+TEST(HexacraneContact, PlannedPathBalancesTheWeightPlusTheContactWrench)  // Sect. 6.5
+{
+    const HexapodPlanningProblem p =
+        planners::loadHexapodPlanningProblem(std::string(SINGULARIS_TEST_DATA_DIR) + "/hexacrane-contact.yaml");
+    const Plan result = plan(p, true);
+    ASSERT_EQ(result.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << result.charts << " charts";
+    EXPECT_EQ(verify(p, result.states), "");  // against the bound, the ellipsoid of radius 0.03
+    // Independently of the bound: sums of a point of ∂K_w (ball of radius 0.01 about the weight) and
+    // one of ∂K_c (radius sqrt(1e-5) about w_c), about G = P with F1 axes, taken to F1 by (6.21)
+    // and balanced by J f = w with f strictly inside (0.1, 6.58) N.
+    mechanisms::Vector6d ww, wc;
+    ww << 0, 0, -0.6 * 9.81, 0, 0, 0;
+    wc << 0, 0, -0.5, 0, 0, 0;
+    std::mt19937 random(3);
+    std::normal_distribution<double> normal;
+    auto unit = [&] {
+        mechanisms::Vector6d z;
+        for (int i = 0; i < 6; ++i)
+            z[i] = normal(random);
+        return mechanisms::Vector6d(z.normalized());
+    };
+    double fMin = 1e300, fMax = -1e300, fMinWeightOnly = 1e300;
+    for (std::size_t k = 0; k < result.states.size(); k += 5)
+    {
+        const mechanisms::Vector6d u = result.states[k].head<6>();
+        const Eigen::PartialPivLU<mechanisms::Matrix6d> lu(p.file.hexapod.jacobian(u));
+        const mechanisms::Matrix6d e = mechanisms::wrenchTransform(Eigen::Matrix3d::Identity(), u.head<3>());
+        for (int sample = 0; sample < 200; ++sample)
+        {
+            const mechanisms::Vector6d f = lu.solve(e * (ww + 0.01 * unit() + wc + std::sqrt(1e-5) * unit()));
+            fMin = std::min(fMin, f.minCoeff());
+            fMax = std::max(fMax, f.maxCoeff());
+        }
+        fMinWeightOnly = std::min(fMinWeightOnly, lu.solve(e * ww).minCoeff());
+    }
+    EXPECT_GT(fMin, 0.1);
+    EXPECT_LT(fMax, 6.58);
+    ::testing::Test::RecordProperty("charts", std::to_string(result.charts));
+    ::testing::Test::RecordProperty("states", std::to_string(result.states.size()));
+    ::testing::Test::RecordProperty("force_range", std::to_string(fMin) + " " + std::to_string(fMax));
+    ::testing::Test::RecordProperty("min_force_weight_only", std::to_string(fMinWeightOnly));
 }
 
 TEST(HexacraneSphere, DisconnectedFeasibleComponentsGiveNoPath)

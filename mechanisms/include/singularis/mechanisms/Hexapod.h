@@ -47,6 +47,14 @@ namespace singularis::mechanisms
         Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< g, the centre of mass G in F2 (frame Com)
     };
 
+    /** The minimum-trace ellipsoid containing the Minkowski sum K_a ⊕ K_b (Sect. 6.5, contact):
+        centre w_a + w_b and, with Q = E⁻¹ and β = sqrt(tr Q_a / tr Q_b),
+        Q = (1 + 1/β) Q_a + (1 + β) Q_b, E = Q⁻¹ (tr Q = (sqrt tr Q_a + sqrt tr Q_b)²). The bound
+        is not invariant under the pose-dependent maps (6.21)–(6.22), so both ellipsoids must be
+        written in the same frame (and `com`); it is then constant there. Throws
+        std::invalid_argument when the frames differ. */
+    WrenchEllipsoid minkowskiSumBound(const WrenchEllipsoid &a, const WrenchEllipsoid &b);
+
     /** A hexapod of Sect. 6.1: six legs from a_i (base frame F1) to b_i (platform frame F2), cables
         or rigid UPS legs, with length and force limits and the wrench ellipsoid the legs must
         balance. A positive force f_i pulls B_i towards A_i (a cable's tension; for rigid legs,
@@ -66,7 +74,7 @@ namespace singularis::mechanisms
         std::array<Eigen::Vector3d, 6> platform;  ///< b_i in F2
         std::array<solver::Interval, 6> lengthLimits;  ///< (d_i⁻, d_i⁺) (6.3)
         std::array<solver::Interval, 6> forceLimits;   ///< (f_i⁻, f_i⁺)
-        WrenchEllipsoid wrench;
+        WrenchEllipsoid wrench;  ///< K; with a contact wrench, minkowskiSumBound(load, contact)
 
         /** The frame of the wrench at pose (p, R): its orientation and origin in F1. */
         void wrenchFrame(const Eigen::Vector3d &p, const Eigen::Matrix3d &R, Eigen::Matrix3d &frameR,
