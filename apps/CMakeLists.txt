@@ -6,6 +6,7 @@ add_executable(singularis
   src/OutputFile.cpp
   src/InterruptWatcher.cpp
   src/PlanCommand.cpp
+  src/PlanPlot.cpp
   src/HexapodPlanCommand.cpp
   src/WrenchSliceCommand.cpp
   src/SingularitiesCommand.cpp

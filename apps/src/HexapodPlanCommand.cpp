@@ -7,6 +7,7 @@
 #include "Commands.h"
 #include "InterruptWatcher.h"
 #include "OutputFile.h"
+#include "PlanPlot.h"
 #include "singularis/benchmarking/Experiment.h"
 #include "singularis/mechanisms/WrenchFeasibility.h"
 #include "singularis/planners/HexapodPlanning.h"
@@ -27,7 +28,8 @@ namespace singularis::apps
     }
 
     int planHexapod(const std::string &file, const std::optional<std::string> &plannerOption,
-                    const std::optional<double> &timeOption, const std::string &out)
+                    const std::optional<double> &timeOption, const std::string &out,
+                    const std::optional<std::string> &svg)
     {
         const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(file);
         const std::string plannerName = plannerOption.value_or(problem.planner);
@@ -126,6 +128,25 @@ namespace singularis::apps
         json["time_s"] = context.setup->getLastPlanComputationTime();
         json["interrupted"] = interrupted;
         writeAtomically(out, json.dump(2) + "\n");
+        if (svg)
+        {
+            auto project = [&problem](const Eigen::VectorXd &x) {
+                auto value = [&x](int c) { return x[c < 6 ? c : state_spaces::WrenchFeasibleConstraint::kOmega + c - 6]; };
+                return Eigen::Vector2d(value(problem.plot[0]), value(problem.plot[1]));
+            };
+            PlanPlot picture;
+            picture.title = problem.file.name + ": " + plannerName + ", " + json["status"].get<std::string>() + ", " +
+                            std::to_string(json["charts"].get<std::size_t>()) + " charts";
+            picture.xName = names[problem.plot[0]];
+            picture.yName = names[problem.plot[1]];
+            if (atlasPlanner && atlasPlanner->atlas())
+                addAtlas(picture, *atlasPlanner->atlas(), project);
+            for (const Eigen::VectorXd &x : states)
+                picture.path.push_back(project(x));
+            picture.start = project(context.start);
+            picture.goal = project(context.goal);
+            writeAtomically(*svg, planPlotSvg(picture, plotPlane(picture)));
+        }
         std::cerr << "plan: " << json["status"].get<std::string>() << " in " << json["time_s"].get<double>() << " s, "
                   << json["charts"].get<std::size_t>() << " charts";
         if (any)

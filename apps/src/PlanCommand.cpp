@@ -20,6 +20,7 @@
 #include "HexapodPlanCommand.h"
 #include "InterruptWatcher.h"
 #include "OutputFile.h"
+#include "PlanPlot.h"
 #include "singularis/benchmarking/Experiment.h"
 #include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/Kinematics.h"
@@ -145,19 +146,6 @@ namespace singularis::apps
             std::vector<Row> rows_;
             bool usable_ = false;
         };
-
-        struct Plane
-        {
-            double x0, x1, y0, y1;
-            double px(double x) const
-            {
-                return 60.0 + 700.0 * (x - x0) / (x1 - x0);
-            }
-            double py(double y) const
-            {
-                return 760.0 - 700.0 * (y - y0) / (y1 - y0);
-            }
-        };
     }
 
     nlohmann::json planJson(const planners::PlanningProblem &problem, const planners::PlanningContext &context,
@@ -227,90 +215,26 @@ namespace singularis::apps
         auto project = [&](const Eigen::VectorXd &x) {
             return Eigen::Vector2d(f.coordinateValue(plot[0], x.head(nq)), f.coordinateValue(plot[1], x.head(nq)));
         };
-
-        // Chart polygons (2-D manifolds: the vertices of P_i around the centre) and centres.
-        std::vector<std::vector<Eigen::Vector2d>> polygons;
-        std::vector<Eigen::Vector2d> centres;
+        PlanPlot picture;
+        std::ostringstream title;
+        title << problem.file.name << ": " << report.planner << ", " << report.status << ", " << report.charts << " charts";
+        picture.title = title.str();
+        picture.xName = f.coordinates()[plot[0]].name;
+        picture.yName = f.coordinates()[plot[1]].name;
         if (atlas)
-            for (std::size_t i = 0; i < atlas->chartCount(); ++i)
-            {
-                const planners::Chart &chart = atlas->chart(static_cast<int>(i));
-                centres.push_back(project(chart.centre()));
-                if (chart.basis().cols() != 2)
-                    continue;
-                std::vector<Eigen::VectorXd> vertices;
-                for (std::size_t v = 0; v < chart.domain().vertexCount(); ++v)
-                    vertices.push_back(chart.domain().vertex(v));
-                std::sort(vertices.begin(), vertices.end(), [](const Eigen::VectorXd &a, const Eigen::VectorXd &b) {
-                    return std::atan2(a[1], a[0]) < std::atan2(b[1], b[0]);
-                });
-                std::vector<Eigen::Vector2d> polygon;
-                for (const auto &s : vertices)
-                    polygon.push_back(project(chart.tangentPoint(s)));
-                polygons.push_back(std::move(polygon));
-            }
-        std::vector<Eigen::Vector2d> path;
+            addAtlas(picture, *atlas, project);
         for (const auto &x : report.states)
-            path.push_back(project(x));
-        const Eigen::Vector2d start = project(context.start), goal = project(context.goal);
+            picture.path.push_back(project(x));
+        picture.start = project(context.start);
+        picture.goal = project(context.goal);
+        picture.boxes = singularityBoxes;
+        const PlotPlane plane = plotPlane(picture);
+        const Eigen::Vector2d lo(plane.x0, plane.y0), hi(plane.x1, plane.y1), start = picture.start;
 
-        Eigen::Vector2d lo = start.cwiseMin(goal), hi = start.cwiseMax(goal);
-        for (const auto *set : {&centres, &path})
-            for (const auto &p : *set)
-                if (p.allFinite())
-                {
-                    lo = lo.cwiseMin(p);
-                    hi = hi.cwiseMax(p);
-                }
-        for (const ProjectedBox &b : singularityBoxes)
-        {
-            const Eigen::Vector2d centre(b[0].mid(), b[1].mid());
-            if (centre.allFinite())
-            {
-                lo = lo.cwiseMin(centre);
-                hi = hi.cwiseMax(centre);
-            }
-        }
-        const Eigen::Vector2d pad = 0.05 * (hi - lo).cwiseMax(Eigen::Vector2d(1e-3, 1e-3));
-        lo -= pad;
-        hi += pad;
-        const Plane plane{lo[0], hi[0], lo[1], hi[1]};
-
-        std::ostringstream svg;
-        svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"820\" height=\"820\" viewBox=\"0 0 820 820\">\n"
-            << "<rect width=\"820\" height=\"820\" fill=\"white\"/>\n"
-            << "<rect x=\"60\" y=\"60\" width=\"700\" height=\"700\" fill=\"none\" stroke=\"black\"/>\n";
-        svg << "<text x=\"410\" y=\"800\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\">"
-            << f.coordinates()[plot[0]].name << " [" << lo[0] << ", " << hi[0] << "]</text>\n"
-            << "<text x=\"20\" y=\"410\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\" "
-               "transform=\"rotate(-90 20 410)\">"
-            << f.coordinates()[plot[1]].name << " [" << lo[1] << ", " << hi[1] << "]</text>\n"
-            << "<text x=\"60\" y=\"40\" font-family=\"sans-serif\" font-size=\"16\">" << problem.file.name << ": "
-            << report.planner << ", " << report.status << ", " << report.charts << " charts</text>\n";
-
-        // The watched singularity locus: sign changes of det on a grid of the plot plane, each cell
-        // solved by Newton from a solved neighbour (flood fill from the start), so it stays on the
-        // start's branch (e.g. its working mode).
-        if (!singularityBoxes.empty())
-        {
-            svg << "<g fill=\"#d62728\">\n";
-            for (const ProjectedBox &b : singularityBoxes)
-            {
-                if (b[0].hi < lo[0] || b[0].lo > hi[0] || b[1].hi < lo[1] || b[1].lo > hi[1])
-                    continue;
-                // At least 1.5 px a side, so that boxes thin in one direction stay visible.
-                double x0 = plane.px(std::max(b[0].lo, lo[0])), x1 = plane.px(std::min(b[0].hi, hi[0]));
-                double y0 = plane.py(std::min(b[1].hi, hi[1])), y1 = plane.py(std::max(b[1].lo, lo[1]));
-                const double grow[2] = {std::max(0.0, 1.5 - (x1 - x0)) / 2, std::max(0.0, 1.5 - (y1 - y0)) / 2};
-                x0 -= grow[0];
-                x1 += grow[0];
-                y0 -= grow[1];
-                y1 += grow[1];
-                svg << "<rect x=\"" << x0 << "\" y=\"" << y0 << "\" width=\"" << x1 - x0 << "\" height=\"" << y1 - y0
-                    << "\"/>\n";
-            }
-            svg << "</g>\n";
-        }
+        // The watched singularity locus, unless given as boxes: sign changes of det on a grid of
+        // the plot plane, each cell solved by Newton from a solved neighbour (flood fill from the
+        // start), so it stays on the start's branch (e.g. its working mode).
+        std::ostringstream overlay;
         const PlotInverse inverse(problem, plot);
         if (singularityBoxes.empty() && inverse.usable())
         {
@@ -352,7 +276,7 @@ namespace singularis::apps
                     steps.push_back((solved[k] - solved[k + 1]).norm());
             std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
             const double jump = steps.empty() ? 0.0 : 5.0 * steps[steps.size() / 2];
-            svg << "<g fill=\"#d62728\">\n";
+            overlay << "<g fill=\"#d62728\">\n";
             for (int j = 0; j < N; ++j)
                 for (int i = 0; i < N; ++i)
                     for (const auto &[di, dj] : {std::pair{1, 0}, std::pair{0, 1}})
@@ -361,37 +285,14 @@ namespace singularis::apps
                             continue;
                         const int ka = j * N + i, kb = (j + dj) * N + i + di;
                         if (det[ka] * det[kb] < 0.0 && (solved[ka] - solved[kb]).norm() < jump)
-                            svg << "<circle cx=\"" << plane.px(lo[0] + (i + 0.5 + 0.5 * di) * (hi[0] - lo[0]) / N)
+                            overlay << "<circle cx=\"" << plane.px(lo[0] + (i + 0.5 + 0.5 * di) * (hi[0] - lo[0]) / N)
                                 << "\" cy=\"" << plane.py(lo[1] + (j + 0.5 + 0.5 * dj) * (hi[1] - lo[1]) / N)
                                 << "\" r=\"2\"/>\n";
                     }
-            svg << "</g>\n";
+            overlay << "</g>\n";
         }
 
-        svg << "<g fill=\"#c6dbef\" fill-opacity=\"0.5\" stroke=\"#6baed6\" stroke-width=\"0.5\">\n";
-        for (const auto &polygon : polygons)
-        {
-            svg << "<polygon points=\"";
-            for (const auto &p : polygon)
-                svg << plane.px(p[0]) << "," << plane.py(p[1]) << " ";
-            svg << "\"/>\n";
-        }
-        svg << "</g>\n<g fill=\"#08519c\">\n";
-        for (const auto &c : centres)
-            svg << "<circle cx=\"" << plane.px(c[0]) << "\" cy=\"" << plane.py(c[1]) << "\" r=\"1.5\"/>\n";
-        svg << "</g>\n";
-        if (!path.empty())
-        {
-            svg << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"2.5\" points=\"";
-            for (const auto &p : path)
-                svg << plane.px(p[0]) << "," << plane.py(p[1]) << " ";
-            svg << "\"/>\n";
-        }
-        svg << "<circle cx=\"" << plane.px(start[0]) << "\" cy=\"" << plane.py(start[1])
-            << "\" r=\"6\" fill=\"#2ca02c\"/>\n"
-            << "<circle cx=\"" << plane.px(goal[0]) << "\" cy=\"" << plane.py(goal[1]) << "\" r=\"6\" fill=\"#ff7f0e\"/>\n"
-            << "</svg>\n";
-        return svg.str();
+        return planPlotSvg(picture, plane, overlay.str());
     }
 
     const planners::Atlas *PlanRun::atlas() const
@@ -487,14 +388,13 @@ namespace singularis::apps
         ompl::RNG::setSeed(vm["seed"].as<unsigned>());  // before any planner draws a number
         if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))
         {
-            if (vm.count("svg"))
-                throw UsageError{std::string("--svg is not available for hexapod problems\n") + usage};
             try
             {
                 return planHexapod(vm["file"].as<std::string>(),
                                    vm.count("planner") ? std::optional(vm["planner"].as<std::string>()) : std::nullopt,
                                    vm.count("time-limit") ? std::optional(vm["time-limit"].as<double>()) : std::nullopt,
-                                   vm["out"].as<std::string>());
+                                   vm["out"].as<std::string>(),
+                                   vm.count("svg") ? std::optional(vm["svg"].as<std::string>()) : std::nullopt);
             }
             catch (const UsageError &e)
             {

@@ -1,5 +1,6 @@
 #include "singularis/planners/HexapodPlanning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -107,7 +108,7 @@ namespace singularis::planners
         in.checkKeys(planning,
                      {"start", "goal", "start_seed", "goal_seed", "fixed", "pose_parameters", "pose_equations", "domain",
                       "length_margin", "force_margin", "cost", "planner", "time_limit", "r", "epsilon", "alpha", "delta",
-                      "max_charts", "full_atlas", "space", "parameters"},
+                      "max_charts", "full_atlas", "space", "parameters", "plot"},
                      "'planning' of a hexapod");
 
         // The domain: pose ranges (default: the reach of the legs, φ ∈ [0, π] as in Sect. 6.4.1).
@@ -218,10 +219,31 @@ namespace singularis::planners
         }
 
         readPlannerSettings(in, planning, p);
+        const std::vector<std::string> names = p.coordinateNames();
+        auto index = [&names](const std::string &name) {
+            return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+        };
+        if (const YAML::Node n = planning["plot"])
+        {
+            for (const std::string &name :
+                 readPlot(in, n, "coordinate", [&](const std::string &c) { return index(c) < static_cast<int>(names.size()); },
+                          "one of " + mechanisms::joinNames(names)))
+                p.plot.push_back(index(name));
+        }
+        else
+        {
+            for (int j = 0; j < k && p.plot.size() < 2; ++j)
+                p.plot.push_back(6 + j);
+            for (int c = 0; c < 6 && p.plot.size() < 2; ++c)
+                if (std::none_of(p.pose.fixed.begin(), p.pose.fixed.end(), [c](const auto &f) { return f.first == c; }))
+                    p.plot.push_back(c);
+            for (int c = 0; p.plot.size() < 2; ++c)  // a one-dimensional motion: a fixed coordinate second
+                if (p.plot.empty() || p.plot[0] != c)
+                    p.plot.push_back(c);
+        }
 
         // The queries: completed by (6.14)–(6.15), then lifted to M and checked against D.
         const state_spaces::WrenchFeasibleConstraint probe(h, p.pose, p.domain);
-        const std::vector<std::string> names = p.coordinateNames();
         Eigen::VectorXd mid(6 + k);
         for (int c = 0; c < 6; ++c)
             mid[c] = p.domain.pose[c].mid();

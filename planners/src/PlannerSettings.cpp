@@ -58,4 +58,20 @@ namespace singularis::planners
         }
     }
 
+    std::vector<std::string> readPlot(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &noun,
+                                      const std::function<bool(const std::string &)> &known, const std::string &which)
+    {
+        in.sequence(node, "'plot' (two " + noun + "s)");
+        if (node.size() != 2)
+            in.fail(node, "expected 'plot' as a list of two " + noun + "s");
+        std::vector<std::string> names;
+        for (const auto &item : node)
+        {
+            const std::string name = in.string(item, "a " + noun);
+            if (!known(name))
+                in.fail(item, "'plot' names '" + name + "', which is not " + which);
+            names.push_back(name);
+        }
+        return names;
+    }
 }

@@ -127,18 +127,8 @@ namespace singularis::planners
                 in.fail(n, "'collision_penalty' needs link 'geometry' or 'world: obstacles' in a joint-form mechanism");
         }
         if (const YAML::Node n = planning["plot"])
-        {
-            in.sequence(n, "'plot' (two named coordinates)");
-            if (n.size() != 2)
-                in.fail(n, "expected 'plot' as a list of two named coordinates");
-            for (const auto &item : n)
-            {
-                const std::string name = in.string(item, "a named coordinate");
-                if (f.coordinateIndex(name) < 0)
-                    in.fail(item, "'plot' names '" + name + "', which is not a named coordinate of this mechanism");
-                p.plot.push_back(name);
-            }
-        }
+            p.plot = readPlot(in, n, "named coordinate", [&f](const std::string &name) { return f.coordinateIndex(name) >= 0; },
+                              "a named coordinate of this mechanism");
 
         p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start");
         p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal");

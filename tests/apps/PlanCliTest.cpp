@@ -248,10 +248,29 @@ TEST(PlanCli, CtrlCStopsThePlannerAndStillWritesThePathFile)
 
 TEST(PlanCli, HexacraneSphereTaskIsSolvedAndEveryStateVerified)  // Sect. 6.4.2
 {
-    const std::string out = scratch("hexacrane.json");
-    const CliRun r = runCli("plan " + singularis::test::modelPath("hexacrane-sphere") + " --out " + out);
+    const std::string out = scratch("hexacrane.json"), svg = scratch("hexacrane.svg");
+    const CliRun r = runCli("plan " + singularis::test::modelPath("hexacrane-sphere") + " --out " + out + " --svg " + svg);
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json j = readJson(out);
+    // The SVG: the charts of the 2-D sphere task as polygons, the path as one polyline of as many
+    // points as path.json has states, on (w1, w2) (the pose parameters) by default.
+    const std::string picture = readText(svg);
+    EXPECT_EQ(picture.rfind("<svg", 0), 0u);
+    EXPECT_NE(picture.find("w1 ["), std::string::npos);
+    EXPECT_NE(picture.find("w2 ["), std::string::npos);
+    std::size_t polygons = 0;
+    for (auto at = picture.find("<polygon "); at != std::string::npos; at = picture.find("<polygon ", at + 1))
+        ++polygons;
+    EXPECT_EQ(polygons, j["charts"].get<std::size_t>());
+    const auto line = picture.find("<polyline");
+    ASSERT_NE(line, std::string::npos);
+    EXPECT_EQ(picture.find("<polyline", line + 1), std::string::npos);
+    const auto from = picture.find("points=\"", line) + 8;
+    std::istringstream points(picture.substr(from, picture.find('"', from) - from));
+    std::size_t count = 0;
+    for (std::string point; points >> point;)
+        ++count;
+    EXPECT_EQ(count, j["states"].size());
     EXPECT_EQ(j["status"], "solved");
     EXPECT_EQ(j["planner"], "atlas_gbf");
     ASSERT_GT(j["states"].size(), 10u);
@@ -278,6 +297,37 @@ TEST(PlanCli, HexapodPlanningKeysAreValidated)
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find(bad + ":"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("unknown key 'sphere_ark'"), std::string::npos) << r.err;
+}
+
+TEST(PlanCli, HexapodSvgPlotsTheChosenCoordinatesAndBadInputWritesNothing)
+{
+    std::string text = readText(singularis::test::modelPath("hexacrane-sphere"));
+    const std::string from = "  time_limit: 30\n";
+    ASSERT_NE(text.find(from), std::string::npos);
+    const std::string good = scratch("hexacrane-plot.yaml"), bad = scratch("hexacrane-plot-bad.yaml");
+    std::ofstream(good) << std::string(text).replace(text.find(from), from.size(), from + "  plot: [x, z]\n");
+    std::ofstream(bad) << std::string(text).replace(text.find(from), from.size(), from + "  plot: [x, w3]\n");
+    const std::string svg = scratch("hexacrane-plot.svg"), out = scratch("hexacrane-plot.json");
+    const CliRun r = runCli("plan " + good + " --out " + out + " --svg " + svg);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string picture = readText(svg);
+    // x = 130 cos(w1) sin(w2), z = 306 + 130 cos(w2): the axis ranges lie within the sphere's.
+    EXPECT_NE(picture.find("<text x=\"410\" y=\"800\" text-anchor=\"middle\" font-family=\"sans-serif\" "
+                           "font-size=\"16\">x ["), std::string::npos);
+    EXPECT_NE(picture.find(">z ["), std::string::npos);
+    EXPECT_NE(picture.find("<polyline"), std::string::npos);
+
+    const std::string none = scratch("never.svg"), unused = scratch("never.json");
+    const CliRun rejected = runCli("plan " + bad + " --out " + unused + " --svg " + none);
+    EXPECT_EQ(rejected.status, 2);
+    EXPECT_NE(rejected.err.find(bad + ":"), std::string::npos) << rejected.err;
+    EXPECT_NE(rejected.err.find("'plot' names 'w3'"), std::string::npos) << rejected.err;
+    EXPECT_FALSE(std::filesystem::exists(none));
+    EXPECT_FALSE(std::filesystem::exists(unused));
+    const CliRun malformed = runCli("plan " + std::string(SINGULARIS_TEST_DATA_DIR) + "/bad/hexapod-contact-frame.yaml --out " +
+                                    unused + " --svg " + none);
+    EXPECT_EQ(malformed.status, 2);
+    EXPECT_FALSE(std::filesystem::exists(none));
 }
 
 TEST(PlanCli, WrenchSliceMapsTheThreeRegions)  // Fig. 6.7

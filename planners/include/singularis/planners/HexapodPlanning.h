@@ -37,6 +37,9 @@ namespace singularis::planners
         HexapodCost cost = HexapodCost::Euclidean;
         Eigen::Vector3d sphereCentre = Eigen::Vector3d::Zero();
         double sphereRadius = 0.0;
+        /** `plot`: the two coordinates of `--svg`, indices into coordinateNames(); default the
+            first two pose parameters, else the first two pose coordinates not in `fixed`. */
+        std::vector<int> plot;
 
         /** The planner settings with the hexapods' defaults: r 10, ε 5, δ 5 (lengths in mm). */
         HexapodPlanningProblem();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,4 +43,8 @@ namespace singularis::planners
         keys keep their values. Every bad value is an InputError at its node. */
     void readPlannerSettings(const mechanisms::YamlReader &in, const YAML::Node &planning, PlannerSettings &settings);
 
+    /** `plot`: a list of two `noun`s (e.g. "named coordinate"), each accepted by `known`; an
+        InputError "'plot' names 'N', which is not WHICH" at a name it rejects. */
+    std::vector<std::string> readPlot(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &noun,
+                                      const std::function<bool(const std::string &)> &known, const std::string &which);
 }
