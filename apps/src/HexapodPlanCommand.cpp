@@ -89,8 +89,8 @@ namespace singularis::apps
         {
             const Eigen::VectorXd &x = states[k];
             nlohmann::json state = nlohmann::json::object();
-            for (int c = 0; c < 6; ++c)
-                state[names[c]] = jsonNumber(x[c]);
+            for (int c = 0; c < 6; ++c)  // the angles in (−π, π]: the planner's are unwrapped
+                state[names[c]] = jsonNumber(c < 3 ? x[c] : mechanisms::wrapAngle(x[c]));
             for (std::size_t j = 6; j < names.size(); ++j)
                 state[names[j]] = jsonNumber(x[state_spaces::WrenchFeasibleConstraint::kOmega + static_cast<int>(j) - 6]);
             json["states"].push_back(state);

@@ -41,6 +41,12 @@ namespace singularis::mechanisms
         }
     }
 
+    double wrapAngle(double a)
+    {
+        const double r = std::remainder(a, 2.0 * M_PI);  // in [−π, π]
+        return r <= -M_PI ? r + 2.0 * M_PI : r;
+    }
+
     Eigen::Matrix3d tiltTorsion(double phi, double theta, double sigma)
     {
         return rz(phi) * ry(theta) * rz(sigma - phi);

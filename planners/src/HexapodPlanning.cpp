@@ -243,15 +243,15 @@ namespace singularis::planners
         }
 
         // The queries: completed by (6.14)–(6.15), then lifted to M and checked against D.
-        const state_spaces::WrenchFeasibleConstraint probe(h, p.pose, p.domain);
         Eigen::VectorXd mid(6 + k);
         for (int c = 0; c < 6; ++c)
             mid[c] = p.domain.pose[c].mid();
         for (int j = 0; j < k; ++j)
             mid[6 + j] = p.pose.parameterRanges[j].mid();
+        std::map<std::string, YAML::Node> nodes;
         for (const char *what : {"start", "goal"})
         {
-            const YAML::Node node = in.require(planning, what, "'planning'");
+            const YAML::Node node = nodes[what] = in.require(planning, what, "'planning'");
             Eigen::VectorXd seed = mid;
             if (const YAML::Node s = planning[std::string(what) + "_seed"])
                 for (const auto &[index, value] : values(in, s, names, std::string(what) + "_seed"))
@@ -259,7 +259,34 @@ namespace singularis::planners
             const std::map<int, double> given = values(in, node, names, what);
             for (const auto &[index, value] : given)
                 seed[index] = value;
-            const Eigen::VectorXd u = completePose(in, node, p, given, seed, what);
+            (std::string(what) == "start" ? p.start : p.goal) = completePose(in, node, p, given, seed, what);
+        }
+
+        // θ and σ are 2π-periodic (R depends on them through sines and cosines, Sect. 6.4): the
+        // planner moves in unwrapped angles, by default over [θ_s − π, θ_s + π] (and the same for σ),
+        // one turn about the start, so that a path may cross ±π and the only cut is at the start's
+        // antipode; the goal is taken as its image nearest the start when that keeps the pose
+        // equations and the domain.
+        for (int c : {4, 5})
+        {
+            if (!(planning["domain"] && planning["domain"][kPoseNames[c]]))
+                p.domain.pose[c] = {p.start[c] - M_PI, p.start[c] + M_PI};
+            Eigen::VectorXd image = p.goal;
+            image[c] = p.start[c] + mechanisms::wrapAngle(p.goal[c] - p.start[c]);
+            bool keeps = image[c] >= p.domain.pose[c].lo && image[c] <= p.domain.pose[c].hi;
+            for (const auto &[index, value] : p.pose.fixed)
+                keeps = keeps && std::abs(image[index] - value) < 1e-12;
+            for (const solver::Expression &e : p.pose.equations)
+                keeps = keeps && std::abs(e.evaluate(image.data())) < 1e-9;
+            if (keeps)
+                p.goal = image;
+        }
+
+        const state_spaces::WrenchFeasibleConstraint probe(h, p.pose, p.domain);
+        for (const char *what : {"start", "goal"})
+        {
+            const YAML::Node &node = nodes[what];
+            const Eigen::VectorXd &u = std::string(what) == "start" ? p.start : p.goal;
             const auto x = probe.lift(u.head<6>(), u.tail(k));
             if (!x)
             {
@@ -273,7 +300,6 @@ namespace singularis::planners
             if (!probe.inDomain(*x))
                 in.fail(node, std::string("the ") + what + " lies outside the domain: a pose coordinate or parameter out of "
                                                            "its range, or closer to a limit than 'length_margin' / 'force_margin'");
-            (std::string(what) == "start" ? p.start : p.goal) = u;
         }
         return p;
     }

@@ -330,6 +330,27 @@ TEST(PlanCli, HexapodSvgPlotsTheChosenCoordinatesAndBadInputWritesNothing)
     EXPECT_FALSE(std::filesystem::exists(none));
 }
 
+TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
+{
+    const std::string out = scratch("torsion.json");
+    const CliRun r = runCli("plan " + std::string(SINGULARIS_TEST_DATA_DIR) + "/hexacrane-torsion.yaml --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    ASSERT_EQ(j["status"], "solved");
+    EXPECT_EQ(j["verification"]["feasible_states"].get<std::size_t>(), j["states"].size());
+    bool wrapped = false;
+    for (const auto &state : j["states"])
+    {
+        const double sigma = state["sigma"].get<double>();
+        EXPECT_GT(sigma, -M_PI);
+        EXPECT_LE(sigma, M_PI);
+        wrapped = wrapped || sigma < 0.0;
+    }
+    EXPECT_TRUE(wrapped);  // past σ = π the planner's 3.2 is reported as −3.1
+    EXPECT_NEAR(j["states"][0]["sigma"].get<double>(), 3.0, 1e-9);
+    EXPECT_NEAR(j["states"].back()["sigma"].get<double>(), -3.0, 1e-6);
+}
+
 TEST(PlanCli, WrenchSliceMapsTheThreeRegions)  // Fig. 6.7
 {
     const std::string svg = scratch("slice.svg");

@@ -72,6 +72,19 @@ TEST(TiltTorsion, AxisIsAzimuthAndTiltAndDerivativesMatchCentralDifferences)
     }
 }
 
+TEST(TiltTorsion, AnglesWrapToMinusPiPiAndRIsTwoPiPeriodic)
+{
+    EXPECT_DOUBLE_EQ(wrapAngle(M_PI), M_PI);
+    EXPECT_DOUBLE_EQ(wrapAngle(-M_PI), M_PI);
+    EXPECT_NEAR(wrapAngle(1.5 * M_PI), -0.5 * M_PI, 1e-15);
+    EXPECT_NEAR(wrapAngle(-3.0 + 2.0 * M_PI), -3.0, 1e-15);
+    EXPECT_NEAR(wrapAngle(7.0), 7.0 - 2.0 * M_PI, 1e-15);
+    EXPECT_DOUBLE_EQ(wrapAngle(0.3), 0.3);
+    const Eigen::Matrix3d R = tiltTorsion(0.4, -2.9, 3.1);
+    EXPECT_NEAR((tiltTorsion(0.4, -2.9 + 2 * M_PI, 3.1 - 2 * M_PI) - R).norm(), 0.0, 1e-14);
+    EXPECT_NEAR((tiltTorsion(0.4, wrapAngle(-2.9 - 4 * M_PI), wrapAngle(3.1 + 2 * M_PI)) - R).norm(), 0.0, 1e-13);
+}
+
 TEST(WrenchTransform, MovesAForceAtAPointToItsMomentAboutTheOrigin)  // (6.21)-(6.22)
 {
     const Eigen::Matrix3d R = tiltTorsion(0.3, 0.8, -0.5);

@@ -200,6 +200,46 @@ TEST(HexacraneContact, PlannedPathBalancesTheWeightPlusTheContactWrench)  // Sec
     ::testing::Test::RecordProperty("min_force_weight_only", std::to_string(fMinWeightOnly));
 }
 
+TEST(HexacraneTorsion, ThePathCrossesSigmaEqualsPiToTheGoalsNearestImage)  // Sect. 6.4: angles modulo 2π
+{
+    const std::string file = std::string(SINGULARIS_TEST_DATA_DIR) + "/hexacrane-torsion.yaml";
+    HexapodPlanningProblem p = planners::loadHexapodPlanningProblem(file);
+    // σ_g = −3.0 is taken as its image −3.0 + 2π = 3.2832, within π of σ_s = 3.0, in the default
+    // window [σ_s − π, σ_s + π].
+    EXPECT_NEAR(p.goal[5], 2.0 * M_PI - 3.0, 1e-12);
+    EXPECT_NEAR(p.domain.pose[5].lo, 3.0 - M_PI, 1e-12);
+    EXPECT_NEAR(p.domain.pose[5].hi, 3.0 + M_PI, 1e-12);
+    const Plan result = plan(p, false);
+    ASSERT_EQ(result.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << result.charts << " charts";
+    double highest = -1e300;
+    for (std::size_t k = 0; k < result.states.size(); ++k)
+    {
+        const mechanisms::Vector6d u = result.states[k].head<6>();
+        EXPECT_TRUE(mechanisms::checkWrenchFeasibility(p.file.hexapod, u, 500).feasible()) << k;
+        if (k > 0)
+        {
+            EXPECT_LT((result.states[k] - result.states[k - 1]).norm(), 2.0 * p.delta) << k;
+        }
+        highest = std::max(highest, u[5]);
+    }
+    EXPECT_GT(highest, M_PI);  // across the seam, not back through σ = 0
+    EXPECT_NEAR(result.states.back()[5], 2.0 * M_PI - 3.0, 1e-6);
+    // The same orientation: R(σ_g) = R(σ_g + 2π).
+    EXPECT_NEAR((mechanisms::tiltTorsion(0, 0, result.states.back()[5]) - mechanisms::tiltTorsion(0, 0, -3.0)).norm(), 0.0,
+                1e-6);
+    ::testing::Test::RecordProperty("charts", std::to_string(result.charts));
+    ::testing::Test::RecordProperty("states", std::to_string(result.states.size()));
+
+    // Cut at ±π (the former behaviour, as an explicit domain): the goal keeps σ = −3.0 and the
+    // atlas closes without reaching it.
+    p.domain.pose[5] = {-3.14159, 3.14159};
+    p.goal[5] = -3.0;
+    const Plan cut = plan(p, false);
+    EXPECT_EQ(cut.status, ompl::base::PlannerStatus::ABORT);
+    EXPECT_TRUE(cut.noPath);
+    ::testing::Test::RecordProperty("cut_charts", std::to_string(cut.charts));
+}
+
 TEST(HexacraneSphere, DisconnectedFeasibleComponentsGiveNoPath)
 {
     // In the band w2 in [0.68, 0.82] the platform cannot cross the azimuths between q2 and q3

@@ -13,6 +13,9 @@ namespace singularis::mechanisms
     using Vector6d = Eigen::Matrix<double, 6, 1>;
     using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+    /** The angle a + 2πk in (−π, π]. */
+    double wrapAngle(double a);
+
     /** Tilt-and-torsion orientation R = Rz(φ) Ry(θ) Rz(σ − φ) (Sect. 6.4, formula of 4.5.3): the
         third column (cφ sθ, sφ sθ, cθ) is the platform axis, of azimuth φ and tilt θ. */
     Eigen::Matrix3d tiltTorsion(double phi, double theta, double sigma);
