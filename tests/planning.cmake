@@ -10,3 +10,5 @@ singularis_test(test_planning
   LIBS singularis_planners)
 singularis_test(test_plan_cli apps/PlanCliTest.cpp)
 add_dependencies(test_plan_cli singularis)
+# The hexapod problems of Table 6.1 (book ch. 6), one test each.
+singularis_test(test_hexapod_models planners/HexapodModelsTest.cpp LIBS singularis_planners singularis_plugins)

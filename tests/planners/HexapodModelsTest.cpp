@@ -1,0 +1,104 @@
+// The bundled hexapod problems of book Table 6.1 beyond the Hexacrane sphere task: each is planned
+// with the planner its file names, and every state of the path is re-checked independently of the
+// planner's equations: leg lengths, 500 wrenches of the ellipsoid's surface solved by J f = w
+// (mechanisms::checkWrenchFeasibility), the sign of det J, the pose constraints (6.14)-(6.15).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
+#include <ompl/util/Console.h>
+
+#include "singularis/mechanisms/WrenchFeasibility.h"
+#include "singularis/planners/HexapodPlanning.h"
+#include "singularis/plugins/PluginRegistry.h"
+
+using namespace singularis;
+
+namespace
+{
+    /** The first failure of the re-check of a path, empty when it passes. */
+    std::string verify(const planners::HexapodPlanningProblem &p, const std::vector<Eigen::VectorXd> &states)
+    {
+        const int k = static_cast<int>(p.pose.parameterNames.size());
+        int sign = 0;
+        for (std::size_t i = 0; i < states.size(); ++i)
+        {
+            const Eigen::VectorXd &x = states[i];
+            const mechanisms::Vector6d pose = x.head<6>();
+            const mechanisms::WrenchFeasibilityCheck c = mechanisms::checkWrenchFeasibility(p.file.hexapod, pose, 500);
+            const std::string where = "state " + std::to_string(i) + ": ";
+            if (!c.lengthsInside)
+                return where + "a leg length is out of its limits";
+            if (!c.forcesInside)
+                return where + "a sampled wrench needs forces out of their limits";
+            const int s = c.detJ > 0.0 ? 1 : -1;
+            if (sign != 0 && s != sign)
+                return where + "det J changed sign";
+            sign = s;
+            for (const auto &[index, value] : p.pose.fixed)
+                if (std::abs(x[index] - value) > 1e-6)
+                    return where + "a fixed pose coordinate moved";
+            Eigen::VectorXd u(6 + k);
+            u << pose, x.segment(state_spaces::WrenchFeasibleConstraint::kOmega, k);
+            for (const auto &e : p.pose.equations)
+                if (std::abs(e.evaluate(u.data())) > 1e-6)
+                    return where + "off the pose equations";
+            if (i > 0 && (x - states[i - 1]).norm() > 2.0 * p.delta)
+                return where + "a jump from the previous state";
+        }
+        return {};
+    }
+
+    class HexapodModel : public ::testing::TestWithParam<const char *>
+    {
+    };
+}
+
+TEST_P(HexapodModel, PlansAndEveryStateIsWrenchFeasible)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const planners::HexapodPlanningProblem p =
+        planners::loadHexapodPlanningProblem(std::string(SINGULARIS_MODELS_DIR) + "/" + GetParam() + ".yaml");
+    planners::HexapodPlanningContext c = planners::makeHexapodPlanningContext(p, planners::ConstrainedSpaceType::Projected);
+    const plugins::PluginRegistry registry = plugins::builtinPlugins();
+    ASSERT_TRUE(registry.planners().has(p.planner)) << p.planner;
+    const ompl::base::PlannerPtr planner = registry.planners().get(p.planner)(c.setup->getSpaceInformation());
+    planners::configureHexapodPlanner(*planner, p);
+    c.setup->setPlanner(planner);
+    // The atlas, not the clock, bounds these runs (a sanitizer build runs about ten times slower).
+    const ompl::base::PlannerStatus status = c.setup->solve(std::max(p.timeLimit, 600.0));
+    ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << status.asString();
+    std::vector<Eigen::VectorXd> states;
+    for (const auto *s : c.setup->getSolutionPath().getStates())
+        states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+    ASSERT_GE(states.size(), 2u);
+    EXPECT_EQ(verify(p, states), "");
+    EXPECT_LT((states.front().head<6>() - p.start.head<6>()).norm(), 1e-6);
+    EXPECT_LT((states.back().head<6>() - p.goal.head<6>()).norm(), 1e-6);
+    ::testing::Test::RecordProperty("seconds", std::to_string(c.setup->getLastPlanComputationTime()));
+    ::testing::Test::RecordProperty("states", std::to_string(states.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Table61, HexapodModel,
+                         ::testing::Values("robocrane-rotation", "robocrane-rotation-theta0", "robocrane-rotation-theta0b",
+                                           "hexacrane-sphere-q1q2", "hexacrane-sphere-torsion", "li-gough-stewart-plane",
+                                           "li-gough-stewart-space", "inria-left-hand"),
+                         [](const ::testing::TestParamInfo<const char *> &info) {
+                             std::string name = info.param;
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
+
+TEST(RoboCraneRotation, TheStartsOnThetaZeroAreOneOrientation)  // Sect. 6.4.1
+{
+    const auto load = [](const std::string &name) {
+        return planners::loadHexapodPlanningProblem(std::string(SINGULARIS_MODELS_DIR) + "/" + name + ".yaml");
+    };
+    const planners::HexapodPlanningProblem a = load("robocrane-rotation-theta0"), b = load("robocrane-rotation-theta0b");
+    EXPECT_NE(a.start[3], b.start[3]);
+    const Eigen::Matrix3d Ra = mechanisms::tiltTorsion(a.start[3], a.start[4], a.start[5]);
+    const Eigen::Matrix3d Rb = mechanisms::tiltTorsion(b.start[3], b.start[4], b.start[5]);
+    EXPECT_LT((Ra - Rb).norm(), 1e-12);
+}
