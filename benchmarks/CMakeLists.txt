@@ -17,3 +17,7 @@ target_compile_definitions(bench_solver PRIVATE SINGULARIS_MODELS_DIR="${PROJECT
 add_executable(bench_validity validity/ValidityBenchmark.cpp)
 target_link_libraries(bench_validity PRIVATE singularis_planners benchmark::benchmark)
 target_compile_definitions(bench_validity PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models")
+
+add_executable(bench_hexapod hexapod/HexapodBenchmark.cpp)
+target_link_libraries(bench_hexapod PRIVATE singularis_planners singularis_plugins Boost::program_options)
+target_compile_definitions(bench_hexapod PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models")
