@@ -10,10 +10,13 @@ description: >
   deg on either side of its base point; a 0.1 kg load with its centre of mass 50 mm below P, w0 =
   (0, 0, -0.981, 0, 0, 0) N in the frame of the centre of mass; lengths in (200, 800) mm; the
   book's tension envelope (0.05, 0.5) N taken as the force limits. The slice is the one at P =
-  (60, 100, 250) mm (the book's fragments: "x = 60", y in [150, 250]): its wrench-feasible set is
+  (60, 100, 250) mm (near the book's fragments "x = 60", y in [150, 250]; at y = 150 theta = 0 is
+  not feasible): its wrench-feasible set is
   a band about theta = 0 (one orientation, Rz(0), feasible for every phi) with lobes towards
   theta = +-0.6. The paths stay on theta >= 0: from a start off the line theta = 0 the atlas does
-  not cross it (the planners report no_path for (1, -0.1) -> (1, 0.1) although both halves solve).
+  not cross it (no_path for (1, -0.1) -> (1, 0.1) although both halves solve; along theta = 0 only
+  phi changes, a neck of ambient width pi below the chart radius r = 8; with r = 1 it solves,
+  docs/planning.md section 6).
 constants:
   ra: 400          # base anchor radius (chosen)
   h: 600           # base anchor height (chosen)
