@@ -6,6 +6,8 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <boost/program_options.hpp>
 #include <ompl/util/Console.h>
@@ -20,7 +22,8 @@ using namespace singularis;
 
 namespace
 {
-    /** A row of Table 6.1: the bundled file that poses it and the book's times (s; < 0: a bound). */
+    /** A row of Table 6.1: the bundled file that poses it, the book's times as printed (">6000", "<50")
+        and their numbers for the speed-up. */
     struct Row
     {
         std::string robot, path, constraints, file;
@@ -43,6 +46,7 @@ namespace
     struct Run
     {
         bool solved = false;
+        bool noPath = false;  ///< the atlas closed without reaching the goal
         double cpuSeconds = 0.0;
         std::size_t charts = 0;
     };
@@ -67,14 +71,15 @@ namespace
         const double begin = cpuSeconds();
         r.solved = c.setup->solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
         r.cpuSeconds = cpuSeconds() - begin;
-        const auto *atlas = static_cast<const planners::AtlasPlanner &>(*planner).atlas();
-        r.charts = atlas ? atlas->chartCount() : 0;
+        const auto &atlasPlanner = static_cast<const planners::AtlasPlanner &>(*planner);
+        r.noPath = atlasPlanner.noPathProved();
+        r.charts = atlasPlanner.atlas() ? atlasPlanner.atlas()->chartCount() : 0;
         return r;
     }
 
-    /** "s (charts)" of the median run by time, or "timeout" when a run did not solve. */
-    std::string measure(const planners::HexapodPlanningProblem &problem, const std::string &plannerName, int runs, double timeLimit,
-                        double &seconds)
+    /** "s (charts)" of the median run by time, or "timeout" ("no_path") when a run did not solve. */
+    std::string measure(const planners::HexapodPlanningProblem &problem, const std::string &plannerName, int runs,
+                        double timeLimit, double &seconds)
     {
         std::vector<Run> results;
         for (int k = 0; k < runs; ++k)
@@ -83,7 +88,7 @@ namespace
             if (!results.back().solved)
             {
                 seconds = -1.0;
-                return "timeout";
+                return results.back().noPath ? "no_path" : "timeout";
             }
         }
         std::sort(results.begin(), results.end(), [](const Run &a, const Run &b) { return a.cpuSeconds < b.cpuSeconds; });
