@@ -16,6 +16,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "CommandLine.h"
 #include "Commands.h"
 #include "HexapodPlanCommand.h"
 #include "InterruptWatcher.h"
@@ -369,18 +370,7 @@ namespace singularis::apps
             "time-limit", po::value<double>(), "seconds (default: the file's, else 10)")(
             "seed", po::value<unsigned>()->default_value(1), "seed of OMPL's random numbers")(
             "out", po::value<std::string>()->required(), "path.json")("svg", po::value<std::string>(), "plot");
-        po::positional_options_description positional;
-        positional.add("file", 1);
-        po::variables_map vm;
-        try
-        {
-            po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
-            po::notify(vm);
-        }
-        catch (const po::error &e)
-        {
-            throw UsageError{std::string(e.what()) + "\n" + usage};
-        }
+        const po::variables_map vm = parseCommandLine(args, options, "file", usage);
         if (vm.count("time-limit") && !(vm["time-limit"].as<double>() > 0.0))
             throw UsageError{std::string("--time-limit must be positive\n") + usage};
 
