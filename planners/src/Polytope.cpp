@@ -158,9 +158,17 @@ namespace singularis::planners
     int Polytope::exteriorVertex(double r) const
     {
         const double r2 = r * r * (1.0 + 1e-9);
+        const int cubeFaces = 2 * dimension_;
         for (std::size_t i = 0; i < vertices_.size(); ++i)
-            if (!vertices_[i].blocked && vertices_[i].point.squaredNorm() > r2)
+        {
+            const Vertex &v = vertices_[i];
+            // A corner of the cube no cut has reached counts as outside: for n ≥ 2 it lies at
+            // r√n anyway, for n = 1 the cube [−r, r] is the ball itself and its ends must still
+            // be expanded.
+            const bool corner = std::all_of(v.faces.begin(), v.faces.end(), [&](int f) { return f < cubeFaces; });
+            if (!v.blocked && (corner || v.point.squaredNorm() > r2))
                 return static_cast<int>(i);
+        }
         return -1;
     }
 }

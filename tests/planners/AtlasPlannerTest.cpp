@@ -273,3 +273,24 @@ TEST_F(AtlasAStar, UsesThePluggableTransitionCostAndHeuristic)  // (5.14)–(5.1
     EXPECT_GT(heuristicCalls, 0);
     expectSingularityFree(problem, context, test::pathStates(context.setup->getSolutionPath()));
 }
+
+TEST_F(AtlasAStar, OneDegreeOfFreedomCSpaceIsExpandedAlongTheCurve)
+{
+    // A 1-D manifold: the four-bar's crank from A = 1.0472 to A = 2.5 on its open circuit. Each
+    // chart must expand from both ends of its domain [−r, r] (they lie on the ball B_i).
+    planners::PlanningProblem problem = planners::loadPlanningProblem(std::string(SINGULARIS_TEST_DATA_DIR) + "/four-bar-plan.yaml");
+    planners::PlanningContext context = planners::makePlanningContext(problem, planners::ConstrainedSpaceType::Projected);
+    auto planner = std::make_shared<planners::AtlasAStar>(context.setup->getSpaceInformation());
+    planners::configurePlanner(*planner, problem, context);
+    context.setup->setPlanner(planner);
+    ASSERT_EQ(context.setup->solve(60.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(planner->atlas()->chartCount(), 5u);
+    const std::vector<Eigen::VectorXd> states = test::pathStates(context.setup->getSolutionPath());
+    const test::PathCheck c = test::checkPath(*context.constraint, planners::fixedEquations(problem), states);
+    EXPECT_LT(c.maxResidual, 1e-8);
+    EXPECT_LE(c.maxStep, 2.0 * problem.delta);
+    EXPECT_LT((states.front() - context.start).norm(), 1e-9);
+    EXPECT_LT((states.back() - context.goal).norm(), 1e-9);
+    // The crank turns by 1.45 rad: many states δ apart, not a jump.
+    EXPECT_GT(states.size(), 10u);
+}

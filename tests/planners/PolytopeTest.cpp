@@ -42,7 +42,7 @@ TEST(Polytope, CubeHasTwoToTheNVerticesAndNTwoToTheNMinusOneEdges)
         const Polytope p(n, 1.0);
         EXPECT_EQ(p.vertexCount(), static_cast<std::size_t>(1 << n));
         EXPECT_EQ(p.edges().size(), static_cast<std::size_t>(n * (1 << (n - 1))));
-        EXPECT_EQ(p.exteriorVertex(1.0), n > 1 ? 0 : -1);  // corners at sqrt(n): outside B for n > 1
+        EXPECT_EQ(p.exteriorVertex(1.0), 0);  // corners at sqrt(n): outside B for n > 1; uncut ends for n = 1
     }
 }
 
@@ -154,5 +154,23 @@ TEST(Polytope, BlockedVerticesNoLongerKeepTheChartOpen)
         ASSERT_GE(v, 0);
         p.block(static_cast<std::size_t>(v));
     }
+    EXPECT_EQ(p.exteriorVertex(1.0), -1);
+}
+
+TEST(Polytope, TheEndsOfAOneDimensionalDomainAreOpenUntilCut)
+{
+    // For n = 1 the cube [−r, r] is the ball B_i: its ends lie on the sphere, yet a 1-D chart
+    // must still be expanded from them, and closes once a neighbour on each side has cut them.
+    Polytope p(1, 1.0);
+    const int first = p.exteriorVertex(1.0);
+    ASSERT_GE(first, 0);
+    EXPECT_DOUBLE_EQ(std::abs(p.vertex(static_cast<std::size_t>(first))[0]), 1.0);
+    const double side = p.vertex(static_cast<std::size_t>(first))[0];
+    // A neighbour at distance 0.9 on that side: the hyperplane s·c = ‖c‖²/2 cuts at 0.45.
+    ASSERT_TRUE(p.cut(Eigen::VectorXd::Constant(1, 0.9 * side), 0.5 * 0.81));
+    const int second = p.exteriorVertex(1.0);
+    ASSERT_GE(second, 0);
+    EXPECT_DOUBLE_EQ(p.vertex(static_cast<std::size_t>(second))[0], -side);
+    ASSERT_TRUE(p.cut(Eigen::VectorXd::Constant(1, -0.9 * side), 0.5 * 0.81));
     EXPECT_EQ(p.exteriorVertex(1.0), -1);
 }

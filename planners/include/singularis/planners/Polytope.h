@@ -83,7 +83,9 @@ namespace singularis::planners
         bool contains(const Eigen::Ref<const Eigen::VectorXd> &s, double tolerance = 1e-9) const;
 
         /** Index of a vertex outside the ball of radius r that is not blocked (the first found,
-            so that expansion is deterministic), or -1: the chart is closed (Sect. 5.3). */
+            so that expansion is deterministic), or -1: the chart is closed (Sect. 5.3). A corner
+            of the cube that no cut has reached counts as outside, also for n = 1, where the
+            cube's ends lie on the ball. */
         int exteriorVertex(double r) const;
 
     private:
