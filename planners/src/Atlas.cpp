@@ -111,12 +111,8 @@ namespace singularis::planners
                              Eigen::MatrixXd &basis) const
     {
         const int k = ambient_ - manifold_;
-        constraint_->jacobian(x, jacobian_);
-        if (!jacobian_.allFinite())
+        if (!factoriseNewtonMatrix(x, parent, lu_))
             return false;
-        newtonMatrix_.topRows(k) = jacobian_;
-        newtonMatrix_.bottomRows(manifold_) = parent.transpose();
-        lu_.compute(newtonMatrix_);
         const auto pivots = lu_.matrixLU().diagonal().cwiseAbs();
         if (pivots.minCoeff() <= 1e-12 * std::max(1.0, pivots.maxCoeff()))
             return false;
@@ -127,6 +123,16 @@ namespace singularis::planners
         basis.setIdentity();
         basis.applyOnTheLeft(thinQr_.householderQ());
         return true;
+    }
+
+    bool Atlas::factoriseNewtonMatrix(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::MatrixXd &basis,
+                                      solver::DenseLu &lu) const
+    {
+        constraint_->jacobian(x, jacobian_);
+        newtonMatrix_.topRows(ambient_ - manifold_) = jacobian_;
+        newtonMatrix_.bottomRows(manifold_) = basis.transpose();
+        lu.compute(newtonMatrix_);
+        return jacobian_.allFinite();
     }
 
     int Atlas::addChart(const Eigen::Ref<const Eigen::VectorXd> &x)
@@ -215,10 +221,7 @@ namespace singularis::planners
         if (chordChart_ != chart)
         {
             // The chord variant of (5.8): [F_x(x_i); Φ_iᵀ] factorised once per chart.
-            constraint_->jacobian(c.centre(), jacobian_);
-            newtonMatrix_.topRows(k) = jacobian_;
-            newtonMatrix_.bottomRows(manifold_) = c.basis().transpose();
-            chordLu_.compute(newtonMatrix_);
+            factoriseNewtonMatrix(c.centre(), c.basis(), chordLu_);
             chordChart_ = chart;
         }
         const double tolerance = constraint_->getTolerance();
@@ -250,10 +253,7 @@ namespace singularis::planners
             }
             else
             {
-                constraint_->jacobian(x, jacobian_);
-                newtonMatrix_.topRows(k) = jacobian_;
-                newtonMatrix_.bottomRows(manifold_) = c.basis().transpose();
-                lu_.compute(newtonMatrix_);
+                factoriseNewtonMatrix(x, c.basis(), lu_);
                 newtonStep_ = newtonRhs_;
                 lu_.solveInPlace(newtonStep_);
             }

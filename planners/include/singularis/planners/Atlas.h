@@ -123,6 +123,9 @@ namespace singularis::planners
             Newton matrix (5.8) instead of a QR of F_xᵀ; false if that matrix is singular. */
         bool tangentBasis(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::MatrixXd &parent,
                           Eigen::MatrixXd &basis) const;
+        /** LU of the Newton matrix (5.8) [F_x(x); Φᵀ] into `lu`; false if F_x(x) is not finite. */
+        bool factoriseNewtonMatrix(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::MatrixXd &basis,
+                                   solver::DenseLu &lu) const;
         /** Newton (5.7)–(5.8) from x towards ψ_i(s), with tangentPoint_ = x_i + Φ_i s set. */
         bool project(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const;
         int insertChart(const Eigen::VectorXd &x, Eigen::MatrixXd basis);
