@@ -14,6 +14,7 @@ add_library(singularis_solver
   src/HC4.cpp
   src/LinearRelaxation.cpp
   src/NewtonCertification.cpp
+  src/AffineElimination.cpp
   src/BranchAndPrune.cpp
 )
 target_include_directories(singularis_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -5,4 +5,5 @@ singularis_test(test_bnp
   solver/QuadraticFormTest.cpp
   solver/ContractorTest.cpp
   solver/BranchAndPruneTest.cpp
+  solver/AffineEliminationTest.cpp
 )

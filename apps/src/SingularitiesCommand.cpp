@@ -119,7 +119,8 @@ namespace singularis::apps
                       {"lps_solved", st.lpsSolved},     {"solution_boxes", st.solutionBoxes},
                       {"empty_boxes", st.emptyBoxes},   {"complete", st.complete},
                       {"interrupted", interrupted},     {"pending_boxes", st.pendingBoxes},
-                      {"certified_boxes", st.certifiedBoxes}, {"lps_failed", st.lpsFailed}};
+                      {"certified_boxes", st.certifiedBoxes}, {"lps_failed", st.lpsFailed},
+                      {"eliminated_variables", st.eliminatedVariables}};
         j["parameters"] = {{"sigma", options.sigma},   {"rho", options.rho},
                            {"threads", options.threads}, {"time_limit_s", jsonNumber(options.timeLimit)},
                            {"max_boxes", options.maxBoxes}};

@@ -4,9 +4,11 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <thread>
 
+#include "singularis/solver/AffineElimination.h"
 #include "singularis/solver/HC4.h"
 #include "singularis/solver/IntervalArithmetic.h"
 #include "singularis/solver/IntervalEvaluation.h"
@@ -46,8 +48,10 @@ namespace singularis::solver
         class Pruner
         {
         public:
-            Pruner(const System &system, const BranchAndPruneOptions &options)
-                : system_(system), options_(options), form_(system), hc4_(form_),
+            /** \e elimination, when given, is the one whose reduced system \e system is: the size
+                of a box then includes the sides of the eliminated variables. */
+            Pruner(const System &system, const BranchAndPruneOptions &options, const AffineElimination *elimination)
+                : system_(system), options_(options), elimination_(elimination), form_(system), hc4_(form_),
                   n_(system.numVariables())
             {
                 if (options.linearRelaxation)
@@ -101,12 +105,18 @@ namespace singularis::solver
                 return ratio;
             }
 
-            /** Widest side over the system's own variables (Size(B) of Algorithm 3.1). */
+            /** Widest side over the system's own variables (Size(B) of Algorithm 3.1), the
+                eliminated ones included. */
             double size(const Box &box) const
             {
                 double s = 0.0;
                 for (std::size_t i = 0; i < n_; ++i)
                     s = std::max(s, box[i].width());
+                if (elimination_)
+                {
+                    int contributor = 0;
+                    s = std::max(s, elimination_->widestEliminatedSide(box, contributor));
+                }
                 return s;
             }
 
@@ -160,13 +170,20 @@ namespace singularis::solver
 
         private:
             /** The widest original variable, or the one of largest smear max_i |∂f_i/∂x_j|·w_j among
-                those wider than σ; auxiliaries are never bisected. */
+                those wider than σ; auxiliaries are never bisected. When an eliminated variable is
+                wider, the kept variable that contributes most to its side. */
             std::size_t splitVariable(const Box &box, Workspace &ws) const
             {
                 std::size_t widest = 0;
                 for (std::size_t i = 1; i < n_; ++i)
                     if (box[i].width() > box[widest].width())
                         widest = i;
+                if (elimination_)
+                {
+                    int contributor = 0;
+                    if (elimination_->widestEliminatedSide(box, contributor) > box[widest].width())
+                        return static_cast<std::size_t>(contributor);
+                }
                 if (!options_.smear)
                     return widest;
                 std::fill(ws.smear.begin(), ws.smear.end(), 0.0);
@@ -186,6 +203,7 @@ namespace singularis::solver
 
             const System &system_;
             const BranchAndPruneOptions &options_;
+            const AffineElimination *elimination_;
             QuadraticForm form_;
             HC4 hc4_;
             std::unique_ptr<LinearRelaxation> lp_;
@@ -291,69 +309,91 @@ namespace singularis::solver
             search.work.notify_all();
             search.done.notify_all();
         }
+
+        /** Algorithm 3.1 on \e system, the reduced system of \e elimination when it is given;
+            the solution boxes are over \e system's variables, unsorted. */
+        BoxSet solve(const System &system, const BranchAndPruneOptions &options, const AffineElimination *elimination)
+        {
+            const auto start = Clock::now();
+            const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+            BoxSet result;
+            const Pruner pruner(system, options, elimination);
+            Search search;
+            const Box &initial = pruner.form().initialBox();
+            if (std::none_of(initial.begin(), initial.end(), [](const Interval &x) { return isEmpty(x); }))
+                search.pending.push_back({initial, {}});
+
+            const unsigned threads = std::max(1U, options.threads);
+            std::vector<std::thread> workers;
+            for (unsigned t = 0; t < threads; ++t)
+                workers.emplace_back(runWorker, std::cref(pruner), std::cref(options), std::ref(search));
+
+            // The supervisor: limits, interruption and progress, from this thread only.
+            double nextProgress = options.progressInterval;
+            {
+                std::unique_lock<std::mutex> lock(search.mutex);
+                while (!search.finished())
+                {
+                    double wait = 0.05;
+                    if (options.progress)
+                        wait = std::min(wait, std::max(0.0, nextProgress - elapsed()));
+                    if (std::isfinite(options.timeLimit))
+                        wait = std::min(wait, std::max(0.0, options.timeLimit - elapsed()));
+                    search.done.wait_for(lock, std::chrono::duration<double>(wait));
+                    if (search.finished())
+                        break;
+                    const double now = elapsed();
+                    if (now >= options.timeLimit || (options.interrupt && options.interrupt->load()))
+                    {
+                        search.stop = true;
+                        search.work.notify_all();
+                        break;
+                    }
+                    if (options.progress && now >= nextProgress)
+                    {
+                        SolverStats snapshot = search.stats;
+                        snapshot.timeSeconds = now;
+                        const long pending = static_cast<long>(search.pending.size());
+                        lock.unlock();
+                        options.progress(snapshot, pending);
+                        lock.lock();
+                        nextProgress = now + options.progressInterval;
+                    }
+                }
+            }
+            for (auto &w : workers)
+                w.join();
+            if (search.error)
+                std::rethrow_exception(search.error);
+
+            result.stats = search.stats;
+            result.stats.pendingBoxes = static_cast<long>(search.pending.size());
+            result.stats.complete = search.pending.empty();
+            result.stats.timeSeconds = elapsed();
+            result.boxes = std::move(search.solutions);
+            return result;
+        }
     }  // namespace
 
     BoxSet branchAndPrune(const System &system, const BranchAndPruneOptions &options)
     {
         const auto start = Clock::now();
-        const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+        std::unique_ptr<AffineElimination> elimination;
+        if (options.eliminateAffine)
+            elimination = std::make_unique<AffineElimination>(system);
         BoxSet result;
-        result.variables = system.variableNames();
-        const Pruner pruner(system, options);
-        Search search;
-        const Box &initial = pruner.form().initialBox();
-        if (std::none_of(initial.begin(), initial.end(), [](const Interval &x) { return isEmpty(x); }))
-            search.pending.push_back({initial, {}});
-
-        const unsigned threads = std::max(1U, options.threads);
-        std::vector<std::thread> workers;
-        for (unsigned t = 0; t < threads; ++t)
-            workers.emplace_back(runWorker, std::cref(pruner), std::cref(options), std::ref(search));
-
-        // The supervisor: limits, interruption and progress, from this thread only.
-        double nextProgress = options.progressInterval;
+        if (elimination && elimination->numEliminated() > 0)
         {
-            std::unique_lock<std::mutex> lock(search.mutex);
-            while (!search.finished())
-            {
-                double wait = 0.05;
-                if (options.progress)
-                    wait = std::min(wait, std::max(0.0, nextProgress - elapsed()));
-                if (std::isfinite(options.timeLimit))
-                    wait = std::min(wait, std::max(0.0, options.timeLimit - elapsed()));
-                search.done.wait_for(lock, std::chrono::duration<double>(wait));
-                if (search.finished())
-                    break;
-                const double now = elapsed();
-                if (now >= options.timeLimit || (options.interrupt && options.interrupt->load()))
-                {
-                    search.stop = true;
-                    search.work.notify_all();
-                    break;
-                }
-                if (options.progress && now >= nextProgress)
-                {
-                    SolverStats snapshot = search.stats;
-                    snapshot.timeSeconds = now;
-                    const long pending = static_cast<long>(search.pending.size());
-                    lock.unlock();
-                    options.progress(snapshot, pending);
-                    lock.lock();
-                    nextProgress = now + options.progressInterval;
-                }
-            }
+            result = solve(elimination->reduced(), options, elimination.get());
+            for (auto &b : result.boxes)
+                b.box = elimination->expand(b.box);
+            result.stats.eliminatedVariables = static_cast<long>(elimination->numEliminated());
         }
-        for (auto &w : workers)
-            w.join();
-        if (search.error)
-            std::rethrow_exception(search.error);
-
-        result.stats = search.stats;
-        result.stats.pendingBoxes = static_cast<long>(search.pending.size());
-        result.stats.complete = search.pending.empty();
-        result.stats.timeSeconds = elapsed();
-        result.boxes = std::move(search.solutions);
+        else
+            result = solve(system, options, nullptr);
+        result.variables = system.variableNames();
         std::sort(result.boxes.begin(), result.boxes.end(), lexicographicallyLess);
+        result.stats.timeSeconds = std::chrono::duration<double>(Clock::now() - start).count();
         return result;
     }
 }

@@ -37,6 +37,7 @@ namespace singularis::solver
         static Expression function(Kind kind, const Expression &argument);
 
         static Expression differentiate(const Expression &e, int variable, Cache &cache);
+        static Expression substitute(const Expression &e, const std::vector<Expression> &values, Cache &cache);
     };
 
     namespace
@@ -422,6 +423,52 @@ namespace singularis::solver
         return result;
     }
 
+    Expression Expression::Node::substitute(const Expression &e, const std::vector<Expression> &values, Cache &cache)
+    {
+        if (e.isConstant())
+            return e;
+        const auto cached = cache.find(e.node_.get());
+        if (cached != cache.end())
+            return cached->second;
+
+        const auto &ops = e.node_->operands;
+        std::vector<Expression> args;
+        args.reserve(ops.size());
+        for (const auto &op : ops)
+            args.push_back(substitute(op, values, cache));
+        Expression result;
+        switch (e.node_->kind)
+        {
+            case Kind::Constant:
+                break;
+            case Kind::Variable:
+                result = values.at(static_cast<std::size_t>(e.node_->index));
+                break;
+            case Kind::Sum:
+                result = sum(args);
+                break;
+            case Kind::Product:
+                result = product(args);
+                break;
+            case Kind::Quotient:
+                result = quotient(args[0], args[1]);
+                break;
+            case Kind::Power:
+                result = power(args[0], e.node_->index);
+                break;
+            case Kind::Negation:
+                result = negation(args[0]);
+                break;
+            case Kind::Sin:
+            case Kind::Cos:
+            case Kind::Sqrt:
+                result = function(e.node_->kind, args[0]);
+                break;
+        }
+        cache.emplace(e.node_.get(), result);
+        return result;
+    }
+
     Expression::Expression(double value) : value_(value)
     {
     }
@@ -524,6 +571,12 @@ namespace singularis::solver
     {
         Node::Cache cache;
         return Node::differentiate(*this, variable, cache);
+    }
+
+    Expression Expression::substitute(const std::vector<Expression> &values) const
+    {
+        Node::Cache cache;
+        return Node::substitute(*this, values, cache);
     }
 
     std::vector<int> Expression::variables() const

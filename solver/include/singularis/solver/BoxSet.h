@@ -32,6 +32,7 @@ namespace singularis::solver
         long lpsFailed = 0;      ///< LPs not proven optimal (their bounds were left unchanged)
         long lpIterations = 0;   ///< simplex iterations of all LPs
         long certifiedBoxes = 0; ///< solution boxes certified by Newton
+        long eliminatedVariables = 0;  ///< variables eliminated by affine equations before the search
     };
 
     /** A box approximation of a solution set (Sect. 3.3): the solution boxes over the variables of

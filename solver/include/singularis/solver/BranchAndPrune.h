@@ -31,16 +31,24 @@ namespace singularis::solver
             solution boxes (up to 1%); at 0.8 and above the solution boxes start to multiply. 0:
             shrink every variable. */
         double lpWidthRatio = 0.7;
+        /** Solve the reduced system of AffineElimination (the variables defined by the system's
+            affine equations eliminated first), with the eliminated sides counted in the box size. */
+        bool eliminateAffine = true;
     };
 
     /** Encloses every solution of `system` (equations and inequalities) inside its variable box by
-        solution boxes of size ≤ σ (book Algorithm 3.1): the system is brought to the quadratic
+        solution boxes of size ≤ σ (book Algorithm 3.1): the variables defined by affine equations
+        are eliminated (AffineElimination, unless options.eliminateAffine is false), and the
+        system is brought to the quadratic
         canonical form (3.18)–(3.20) (QuadraticForm); each box is shrunk by the interval HC4
         contractor, then repeatedly by the linear relaxation of Fig. 3.3 solved with CLP (LP1/LP2,
         LinearRelaxation) followed by HC4, while the volume ratio stays ≤ ρ and the box is wider
         than σ. A box whose widest side over the system's variables is ≤ σ is a solution box
         (certified by Newton, NewtonCertification.h); any other is bisected at the midpoint of its
-        widest original variable (or of largest smear); auxiliaries are never bisected.
+        widest original variable (or of largest smear; when an eliminated variable is the widest,
+        at the kept variable that contributes most to its side); auxiliaries are never bisected.
+        The boxes returned are over all of `system`'s variables, the eliminated ones enclosed by
+        interval evaluation of their definitions.
 
         Boxes are processed depth first by `threads` workers (Sect. 3.3.4); the outcome of a box
         depends on the box (and its parent's final LP basis) only, so the solution set is the same

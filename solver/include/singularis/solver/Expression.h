@@ -75,6 +75,11 @@ namespace singularis::solver
             Shared subexpressions are differentiated once. */
         Expression derivative(int variable) const;
 
+        /** \brief The expression with every x[i] replaced by \e values[i], simplified as it is
+            rebuilt; a shared subexpression is rebuilt once. Throws std::out_of_range if a
+            variable index is >= values.size(). */
+        Expression substitute(const std::vector<Expression> &values) const;
+
         /** \brief Sorted, unique indices of the variables appearing in the expression. */
         std::vector<int> variables() const;
 
