@@ -12,6 +12,11 @@ namespace singularis::mechanisms
     {
         using solver::Expression;
 
+        bool isZero(const Expression &e)
+        {
+            return e.isConstant() && e.constantValue() == 0.0;
+        }
+
         /** A linear condition A λ = r in λ, with symbolic coefficients A(q): rows of A are
             equations, columns λ components. `rate[i]` ≥ 0 marks an inhomogeneous row i whose right
             side is a new rate variable (IO, II); such rows never eliminate components. */
@@ -33,12 +38,30 @@ namespace singularis::mechanisms
                     n += l ? 1 : 0;
                 return n;
             }
-        };
 
-        bool isZero(const Expression &e)
-        {
-            return e.isConstant() && e.constantValue() == 0.0;
-        }
+            /** The λ components the solver searches: the live ones less one per homogeneous row
+                of two constant entries, which its affine elimination removes (for the velocity
+                row of a two-variable affine equation of Φ, e.g. m_q1 − m_p = 0). */
+            int searchedCount() const
+            {
+                int n = liveCount();
+                for (std::size_t r = 0; r < A.size(); ++r)
+                {
+                    if (!keepRow[r] || inhomogeneous[r])
+                        continue;
+                    int entries = 0;
+                    bool constant = true;
+                    for (std::size_t c = 0; c < live.size(); ++c)
+                        if (live[c] && !isZero(A[r][c]))
+                        {
+                            ++entries;
+                            constant = constant && A[r][c].isConstant();
+                        }
+                    n -= constant && entries == 2 ? 1 : 0;
+                }
+                return n;
+            }
+        };
 
         /** The condition on the columns `cols` of L: L_cols λ = 0 (λ indexes the columns) or, when
             transposed, L_colsᵀ λ = 0 (λ indexes the rows of L). */
@@ -228,7 +251,7 @@ namespace singularis::mechanisms
         {
             KernelCondition t = kernelCondition(L, d.columns, true);
             eliminate(t);
-            if (t.liveCount() < k.liveCount())
+            if (t.searchedCount() < k.searchedCount())
                 k = std::move(t);
         }
         s.transposed = k.transposed;

@@ -18,7 +18,9 @@ namespace singularis::mechanisms
         /** Equations in q added to Φ, e.g. Formulation::fixingEquations() for a slice of the set. */
         std::vector<solver::Expression> extraEquations;
         /** For Forward and Inverse, use L_yᵀλ = 0 (L_zᵀλ = 0) instead of L_y λ = 0 when it has
-            fewer λ components after elimination (same q-set, Sect. 2.1). */
+            fewer λ components to search: after the components forced to zero are dropped and less
+            one per row of two constant entries, which branch and prune eliminates (same q-set,
+            Sect. 2.1). */
         bool allowTransposed = true;
     };
 
