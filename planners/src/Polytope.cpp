@@ -27,6 +27,18 @@ namespace singularis::planners
             }
             return count;
         }
+
+        std::uint64_t mix(std::uint64_t hash, int face)
+        {
+            return hash ^ (static_cast<std::uint64_t>(face) + 0x9e3779b97f4a7c15ULL + (hash << 6) + (hash >> 2));
+        }
+
+        /** Beyond this many faces a (degenerate) vertex is compared with every other one instead of
+            hashing its C(faces − 1, n − 2) subsets. */
+        constexpr int kMaxHashedFaces = 12;
+
+        /** Up to this many vertices on the new face every pair is tested directly. */
+        constexpr int kAllPairs = 16;
     }
 
     Polytope::Polytope(int dimension, double halfSide) : dimension_(dimension), halfSide_(halfSide)
@@ -130,19 +142,104 @@ namespace singularis::planners
 
         // Vertices on the new face are joined when they share n − 1 faces (an edge of the face);
         // two old ones keep the edge they may already have.
-        for (std::size_t i = 0; i < ws.onFace.size(); ++i)
-            for (std::size_t j = i + 1; j < ws.onFace.size(); ++j)
-            {
-                const int u = ws.onFace[i], w = ws.onFace[j];
-                if (commonFaces(vertices_[u].faces, vertices_[w].faces) < dimension_ - 1)
-                    continue;
-                const bool known = i >= created && std::any_of(edges_.begin(), edges_.begin() + oldEdges, [&](const auto &e) {
-                                       return (e.first == u && e.second == w) || (e.first == w && e.second == u);
-                                   });
-                if (!known)
-                    edges_.emplace_back(u, w);
-            }
+        joinOnFace(created, oldEdges, ws);
         return true;
+    }
+
+    void Polytope::joinOnFace(std::size_t created, std::size_t oldEdges, Workspace &ws)
+    {
+        const int n = dimension_;
+        const auto m = static_cast<int>(ws.onFace.size());
+        // Candidate pairs (positions in onFace, i < j): all of them when there are few; otherwise
+        // two vertices with n − 1 common faces share the new face and n − 2 of their other faces,
+        // so they share the hash of those n − 2.
+        ws.pairs.clear();
+        if (n <= 2 || m <= kAllPairs)
+        {
+            for (int i = 0; i < m; ++i)
+                for (int j = i + 1; j < m; ++j)
+                    ws.pairs.emplace_back(i, j);
+        }
+        else
+        {
+            ws.keys.clear();
+            const int pick = n - 2;
+            for (int pos = 0; pos < m; ++pos)
+            {
+                const auto &faces = vertices_[static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)])].faces;
+                const int others = static_cast<int>(faces.size()) - 1;  // the last face is the new one
+                if (others > kMaxHashedFaces)
+                {
+                    for (int q = 0; q < m; ++q)
+                        if (q != pos)
+                            ws.pairs.emplace_back(std::min(pos, q), std::max(pos, q));
+                    continue;
+                }
+                if (others < pick)
+                    continue;
+                ws.chosen.resize(static_cast<std::size_t>(pick));
+                for (int k = 0; k < pick; ++k)
+                    ws.chosen[static_cast<std::size_t>(k)] = k;
+                while (true)  // the subsets of `pick` of the other faces, in lexicographic order
+                {
+                    std::uint64_t hash = 0;
+                    for (const int c : ws.chosen)
+                        hash = mix(hash, faces[static_cast<std::size_t>(c)]);
+                    ws.keys.emplace_back(hash, pos);
+                    int k = pick - 1;
+                    while (k >= 0 && ws.chosen[static_cast<std::size_t>(k)] == others - pick + k)
+                        --k;
+                    if (k < 0)
+                        break;
+                    ++ws.chosen[static_cast<std::size_t>(k)];
+                    for (int l = k + 1; l < pick; ++l)
+                        ws.chosen[static_cast<std::size_t>(l)] = ws.chosen[static_cast<std::size_t>(l - 1)] + 1;
+                }
+            }
+            std::sort(ws.keys.begin(), ws.keys.end());
+            for (std::size_t first = 0; first < ws.keys.size();)
+            {
+                std::size_t last = first + 1;
+                while (last < ws.keys.size() && ws.keys[last].first == ws.keys[first].first)
+                    ++last;
+                for (std::size_t i = first; i < last; ++i)
+                    for (std::size_t j = i + 1; j < last; ++j)
+                        if (ws.keys[i].second != ws.keys[j].second)
+                            ws.pairs.emplace_back(ws.keys[i].second, ws.keys[j].second);
+                first = last;
+            }
+            std::sort(ws.pairs.begin(), ws.pairs.end());
+            ws.pairs.erase(std::unique(ws.pairs.begin(), ws.pairs.end()), ws.pairs.end());
+        }
+
+        // The old edges between old vertices on the face (rarely two or more lie on it), to keep
+        // an edge from being doubled.
+        ws.faceEdges.clear();
+        if (ws.onFace.size() >= created + 2)
+        {
+            ws.oldOnFace.assign(vertices_.size(), 0);
+            for (std::size_t i = created; i < ws.onFace.size(); ++i)
+                ws.oldOnFace[static_cast<std::size_t>(ws.onFace[i])] = 1;
+            for (std::size_t e = 0; e < oldEdges; ++e)
+            {
+                const auto [u, w] = edges_[e];
+                if (ws.oldOnFace[static_cast<std::size_t>(u)] && ws.oldOnFace[static_cast<std::size_t>(w)])
+                    ws.faceEdges.emplace_back(std::min(u, w), std::max(u, w));
+            }
+            std::sort(ws.faceEdges.begin(), ws.faceEdges.end());
+        }
+
+        // In the order of the pairs (i < j), as a double loop over onFace would add them.
+        for (const auto &[i, j] : ws.pairs)
+        {
+            const int u = ws.onFace[static_cast<std::size_t>(i)], w = ws.onFace[static_cast<std::size_t>(j)];
+            if (commonFaces(vertices_[static_cast<std::size_t>(u)].faces, vertices_[static_cast<std::size_t>(w)].faces) < n - 1)
+                continue;
+            const bool known = static_cast<std::size_t>(i) >= created &&
+                               std::binary_search(ws.faceEdges.begin(), ws.faceEdges.end(), std::make_pair(std::min(u, w), std::max(u, w)));
+            if (!known)
+                edges_.emplace_back(u, w);
+        }
     }
 
     bool Polytope::contains(const Eigen::Ref<const Eigen::VectorXd> &s, double tolerance) const

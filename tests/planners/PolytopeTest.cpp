@@ -64,14 +64,17 @@ TEST(Polytope, RandomCutsGiveExactlyTheVerticesOfBruteForceEnumeration)
     // Brute force: every n of the constraints (cube faces and cuts), solved, kept if feasible.
     std::mt19937 rng(3);
     std::normal_distribution<double> g(0.0, 1.0);
-    for (int n = 2; n <= 3; ++n)
+    // n ≥ 4: cuts that put more than 16 vertices on their hyperplane, whose edges are found by
+    // hashing the vertices' face subsets; the later cuts need those edges to find their vertices.
+    for (int n = 2; n <= 6; ++n)
     {
+        const int cutCount = n <= 3 ? 7 * n : 24 - 2 * n;
         Polytope p(n, 1.0);
         std::vector<std::pair<Eigen::VectorXd, double>> cuts, all;
         for (int i = 0; i < n; ++i)
             for (const double sign : {1.0, -1.0})
                 all.emplace_back(sign * Eigen::VectorXd::Unit(n, i), 1.0);
-        for (int k = 0; k < 7 * n; ++k)
+        for (int k = 0; k < cutCount; ++k)
         {
             Eigen::VectorXd c(n);
             for (int i = 0; i < n; ++i)
@@ -122,6 +125,19 @@ TEST(Polytope, RandomCutsGiveExactlyTheVerticesOfBruteForceEnumeration)
                 found = found || (p.vertex(i) - v).norm() < 1e-9;
             EXPECT_TRUE(found) << "n = " << n << ": missing vertex " << v.transpose();
         }
+        // A simple polytope: every vertex has n edges, along which n − 1 constraints stay tight.
+        std::vector<int> degree(p.vertexCount(), 0);
+        for (const auto &[u, w] : p.edges())
+        {
+            ++degree[static_cast<std::size_t>(u)];
+            ++degree[static_cast<std::size_t>(w)];
+            int common = 0;
+            for (const auto &[a, beta] : all)
+                common += std::abs(a.dot(p.vertex(u)) - beta) < 1e-9 && std::abs(a.dot(p.vertex(w)) - beta) < 1e-9;
+            EXPECT_EQ(common, n - 1) << "n = " << n << ": edge " << u << "-" << w;
+        }
+        for (std::size_t i = 0; i < degree.size(); ++i)
+            EXPECT_EQ(degree[i], n) << "n = " << n << ": vertex " << i;
     }
 }
 

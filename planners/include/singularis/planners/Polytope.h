@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -13,7 +14,9 @@ namespace singularis::planners
 
         Kept as in the CuikSuite by explicit vertices and edges: a cut classifies the vertices,
         drops those outside, puts a new vertex on every edge that crosses the hyperplane and joins
-        two vertices on the hyperplane when they share n − 1 faces. n is small (at most
+        two vertices on the hyperplane when they share n − 1 faces (found by hashing the (n − 1)-
+        face subsets of each, so a cut costs O(V + E) and not O(V²·E), which in 6-D, with
+        thousands of vertices, had been nearly all of the planning time). n is small (at most
         kMaxDimension), so points and face lists live inside the vertices, without heap memory.
         A vertex from which expansion failed can be marked blocked so that it no longer keeps the
         chart open. */
@@ -44,6 +47,11 @@ namespace singularis::planners
             std::vector<int> index;
             std::vector<int> onFace;
             std::vector<Vertex> created;
+            std::vector<std::pair<std::uint64_t, int>> keys;  ///< (hash of n − 1 faces, position in onFace)
+            std::vector<std::pair<int, int>> pairs;           ///< candidate edges, positions in onFace
+            std::vector<std::pair<int, int>> faceEdges;       ///< old edges between old vertices on the face
+            std::vector<int> chosen;
+            std::vector<char> oldOnFace;  ///< per vertex: an old vertex on the new face
         };
 
         Polytope() = default;
@@ -89,6 +97,10 @@ namespace singularis::planners
         int exteriorVertex(double r) const;
 
     private:
+        /** Joins the vertices of ws.onFace (the first \e created of them new) that share n − 1
+            faces, except old pairs already joined by one of the first \e oldEdges edges. */
+        void joinOnFace(std::size_t created, std::size_t oldEdges, Workspace &ws);
+
         int dimension_ = 0;
         double halfSide_ = 0.0;
         std::vector<Vertex> vertices_;
