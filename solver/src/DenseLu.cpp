@@ -5,6 +5,11 @@
 
 namespace singularis::solver
 {
+    namespace
+    {
+        constexpr double kPivotThreshold = 0.1;
+    }
+
     void DenseLu::compute(const Eigen::Ref<const Eigen::MatrixXd> &a)
     {
         lu_ = a;
@@ -12,21 +17,28 @@ namespace singularis::solver
         swaps_.resize(static_cast<std::size_t>(n));
         sign_ = 1;
         double *m = lu_.data();
+        rowCount_.assign(static_cast<std::size_t>(n), 0);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i)
+                rowCount_[static_cast<std::size_t>(i)] += m[static_cast<std::ptrdiff_t>(j) * n + i] != 0.0;
         for (int k = 0; k < n; ++k)
         {
             double *column = m + static_cast<std::ptrdiff_t>(k) * n;
+            double largest = 0.0;
+            for (int i = k; i < n; ++i)
+                largest = std::max(largest, std::abs(column[i]));
+            // Threshold pivoting: of the rows within kPivotThreshold of the largest entry, the
+            // sparsest one (in the input), so that dense rows are eliminated last, with less fill.
             int pivot = k;
-            double largest = std::abs(column[k]);
-            for (int i = k + 1; i < n; ++i)
-                if (std::abs(column[i]) > largest)
-                {
-                    largest = std::abs(column[i]);
+            for (int i = k; i < n; ++i)
+                if (std::abs(column[i]) >= kPivotThreshold * largest && std::abs(column[i]) > 0.0 &&
+                    (std::abs(column[pivot]) < kPivotThreshold * largest || rowCount_[static_cast<std::size_t>(i)] < rowCount_[static_cast<std::size_t>(pivot)]))
                     pivot = i;
-                }
             swaps_[static_cast<std::size_t>(k)] = pivot;
             if (pivot != k)
             {
                 sign_ = -sign_;
+                std::swap(rowCount_[static_cast<std::size_t>(k)], rowCount_[static_cast<std::size_t>(pivot)]);
                 for (int j = 0; j < n; ++j)
                     std::swap(m[static_cast<std::ptrdiff_t>(j) * n + k], m[static_cast<std::ptrdiff_t>(j) * n + pivot]);
             }
