@@ -226,7 +226,7 @@ namespace singularis::planners
         }
         const double tolerance = constraint_->getTolerance();
         const double divergence = 4.0 * parameters_.radius + s.norm();
-        bool chord = true;
+        const solver::DenseLu *matrix = &chordLu_;
         double previous = std::numeric_limits<double>::infinity();
         for (unsigned iteration = 0; iteration <= parameters_.newtonIterations; ++iteration)
         {
@@ -241,22 +241,17 @@ namespace singularis::planners
                 return true;
             if (iteration == parameters_.newtonIterations)
                 break;
-            // The chord iteration contracts linearly; when it gains less than a factor 10 per
-            // step, switch to Newton (5.8):
-            // [F_x(x); Φ_iᵀ] Δx = −[F; Φ_iᵀ(x − x_j^i)].
-            chord = chord && residual < 0.1 * previous;
-            previous = residual;
-            if (chord)
-            {
-                newtonStep_ = newtonRhs_;
-                chordLu_.solveInPlace(newtonStep_);
-            }
-            else
+            // A factorised matrix is kept while it gains a factor 10 per step (the chord
+            // iteration, from the chart's own matrix first); otherwise it is replaced by Newton's
+            // (5.8) at x: [F_x(x); Φ_iᵀ] Δx = −[F; Φ_iᵀ(x − x_j^i)].
+            if (iteration > 0 && !(residual < 0.1 * previous))
             {
                 factoriseNewtonMatrix(x, c.basis(), lu_);
-                newtonStep_ = newtonRhs_;
-                lu_.solveInPlace(newtonStep_);
+                matrix = &lu_;
             }
+            previous = residual;
+            newtonStep_ = newtonRhs_;
+            matrix->solveInPlace(newtonStep_);
             x -= newtonStep_;
             newtonStep_ = x - tangentPoint_;
             if (!(newtonStep_.norm() <= divergence))
