@@ -40,9 +40,13 @@ namespace singularis::solver
             return s;
         }
 
-        /** row += factor·definition, where definition is a row with x_k already moved out. */
-        void addScaled(AffineRow &row, double factor, const AffineRow &definition)
+        /** Replaces x_k in \e row by its \e definition (a row without x_k). */
+        void substitute(AffineRow &row, int k, const AffineRow &definition)
         {
+            const double factor = row.a[static_cast<std::size_t>(k)];
+            if (factor == 0.0)
+                return;
+            row.a[static_cast<std::size_t>(k)] = 0.0;
             for (std::size_t j = 0; j < row.a.size(); ++j)
                 row.a[j] += factor * definition.a[j];
             row.c += factor * definition.c;
@@ -60,31 +64,29 @@ namespace singularis::solver
         std::vector<AffineRow> redundant;  // cancelled rows that keep a constant (inconsistent)
         std::vector<int> redundantEquation;
 
-        std::vector<int> affine;  // equations of degree 1
+        std::vector<int> affine;  // equations of degree 1, and their rows
+        std::vector<AffineRow> rows;
         for (std::size_t e = 0; e < system.numEquations(); ++e)
             if (system.equations()[e].function.polynomialDegree() == 1)
+            {
                 affine.push_back(static_cast<int>(e));
+                rows.push_back(affineRow(system.equations()[e].function, n));
+            }
         // Passes over the affine rows until none is left with one or two variables: eliminating
         // x_k = c·x_j + d keeps the linear relaxation as tight as it was (x_k² becomes c²·x_j² +
         // …, relaxed over the same box), which a combination of three or more variables would not.
         for (bool progress = true; progress;)
         {
             progress = false;
-            for (const int e : affine)
+            for (std::size_t r = 0; r < affine.size(); ++r)
             {
+                const int e = affine[r];
                 if (used[static_cast<std::size_t>(e)])
                     continue;
-                AffineRow row = affineRow(system.equations()[static_cast<std::size_t>(e)].function, n);
+                AffineRow row = rows[r];
                 const double original = scale(row);
                 for (const int k : order)
-                {
-                    const double a = row.a[static_cast<std::size_t>(k)];
-                    if (a != 0.0)
-                    {
-                        row.a[static_cast<std::size_t>(k)] = 0.0;
-                        addScaled(row, a, definition[static_cast<std::size_t>(k)]);
-                    }
-                }
+                    substitute(row, k, definition[static_cast<std::size_t>(k)]);
                 int pivot = -1, count = 0;
                 double best = 0.0;
                 for (std::size_t j = 0; j < n; ++j)
@@ -127,15 +129,7 @@ namespace singularis::solver
                     a = -a / ap;
                 def.c = -def.c / ap;
                 for (const int k : order)
-                {
-                    AffineRow &other = definition[static_cast<std::size_t>(k)];
-                    const double a = other.a[p];
-                    if (a != 0.0)
-                    {
-                        other.a[p] = 0.0;
-                        addScaled(other, a, def);
-                    }
-                }
+                    substitute(definition[static_cast<std::size_t>(k)], pivot, def);
                 definition[p] = std::move(def);
                 eliminated[p] = true;
                 order.push_back(pivot);

@@ -30,10 +30,14 @@ namespace singularis::solver
             // Threshold pivoting: of the rows within kPivotThreshold of the largest entry, the
             // sparsest one (in the input), so that dense rows are eliminated last, with less fill.
             int pivot = k;
-            for (int i = k; i < n; ++i)
-                if (std::abs(column[i]) >= kPivotThreshold * largest && std::abs(column[i]) > 0.0 &&
-                    (std::abs(column[pivot]) < kPivotThreshold * largest || rowCount_[static_cast<std::size_t>(i)] < rowCount_[static_cast<std::size_t>(pivot)]))
-                    pivot = i;
+            if (largest > 0.0)
+            {
+                pivot = -1;
+                for (int i = k; i < n; ++i)
+                    if (std::abs(column[i]) >= kPivotThreshold * largest &&
+                        (pivot < 0 || rowCount_[static_cast<std::size_t>(i)] < rowCount_[static_cast<std::size_t>(pivot)]))
+                        pivot = i;
+            }
             swaps_[static_cast<std::size_t>(k)] = pivot;
             if (pivot != k)
             {
