@@ -12,7 +12,8 @@ target_compile_definitions(bench_planning PRIVATE SINGULARIS_MODELS_DIR="${PROJE
 
 add_executable(bench_solver solver/BranchAndPruneBenchmark.cpp)
 target_link_libraries(bench_solver PRIVATE singularis_mechanisms benchmark::benchmark)
-target_compile_definitions(bench_solver PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models")
+target_compile_definitions(bench_solver PRIVATE SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models"
+                                                SINGULARIS_SOLVER_BENCHMARKS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/solver")
 
 add_executable(bench_validity validity/ValidityBenchmark.cpp)
 target_link_libraries(bench_validity PRIVATE singularis_planners benchmark::benchmark)

@@ -95,6 +95,16 @@ namespace singularis::apps
             o << std::fixed << std::setprecision(1) << s << " s";
             return o.str();
         }
+
+        /** The variables whose sides σ does not bound (Variable::auxiliary). */
+        nlohmann::json auxiliaryNames(const solver::System &system)
+        {
+            nlohmann::json names = nlohmann::json::array();
+            for (const auto &v : system.variables())
+                if (v.auxiliary)
+                    names.push_back(v.name);
+            return names;
+        }
     }
 
     nlohmann::json boxesJson(const mechanisms::SingularitySystem &s, const solver::BoxSet &set,
@@ -128,6 +138,7 @@ namespace singularis::apps
                        {"equations", s.system.numEquations()},
                        {"inequalities", s.system.inequalities().size()},
                        {"variables", s.system.numVariables()},
+                       {"auxiliary_variables", auxiliaryNames(s.system)},
                        {"configuration_variables", s.configurationVariables},
                        {"kernel_equation", s.kernelEquation}};
         return j;

@@ -3,7 +3,9 @@
 // boxes processed, the LPs solved, their rates and the process CPU time, which stays meaningful
 // on a loaded machine. CUIK Suite references (1 thread, Sect. 3.3): four-bar C-space σ = 0.05:
 // 1.9 s; double butterfly fixed 0.26 s, mobile 16.8 s; five-bar C-space σ = 0.05: 167 s;
-// Gough-Stewart forward kinematics of Dietmaier's 40-posture geometry: 250 s.
+// Gough-Stewart forward kinematics of Dietmaier's 40-posture geometry: 250 s; the singular curve
+// of its 2-DOF 3-RPR (examples/SingFree/3RPR_sing.cuik, here three-rpr-cuik-singular.yaml)
+// σ = 0.1: 15.9 s.
 #include <algorithm>
 #include <ctime>
 #include <string>
@@ -84,6 +86,14 @@ namespace
         return result;
     }
 
+    /** The CuikSuite's hand-written 3-RPR singular curve: its C-space is the curve. */
+    void threeRprCuikSingular(benchmark::State &state)
+    {
+        const auto file = mechanisms::loadMechanismFile(std::string(SINGULARIS_SOLVER_BENCHMARKS_DIR) +
+                                                        "/three-rpr-cuik-singular.yaml");
+        solve(state, file.formulation->system(), 0.1, 120.0);
+    }
+
     void fourBar(benchmark::State &state)
     {
         solve(state, cspace("four-bar", {}), 0.05, 60.0);
@@ -119,6 +129,7 @@ BENCHMARK(fourBar)->Name("BranchAndPrune/FourBarCSpace")->Arg(1)->Arg(2)->Iterat
 BENCHMARK(doubleButterflyFixed)->Name("BranchAndPrune/DoubleButterflyFixed")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(doubleButterflyMobile)->Name("BranchAndPrune/DoubleButterflyMobile")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(goughStewartDietmaier)->Name("BranchAndPrune/GoughStewartDietmaier")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(threeRprCuikSingular)->Name("BranchAndPrune/ThreeRprCuikSingularCurve")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(fiveBar)->Name("BranchAndPrune/FiveBarCSpace")->Arg(1)->Arg(2)->Iterations(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -58,9 +58,19 @@ namespace singularis::mechanisms
                     out.push_back(v->second);
                 }
             };
-            std::vector<int> inputs, outputs;
+            std::vector<int> inputs, outputs, auxiliary;
             readNames("inputs", inputs);
             readNames("outputs", outputs);
+            readNames("auxiliary", auxiliary);
+            for (int i : auxiliary)
+            {
+                if (std::find(inputs.begin(), inputs.end(), i) != inputs.end() ||
+                    std::find(outputs.begin(), outputs.end(), i) != outputs.end())
+                    in.fail(root["auxiliary"], "'" + system.variable(i).name + "' is an input or an output, so it cannot be auxiliary");
+                system.setAuxiliary(i);
+            }
+            if (auxiliary.size() == system.numVariables())
+                in.fail(root["auxiliary"], "expected at least one variable that is not auxiliary (the box size is measured over those)");
             for (int i : inputs)
                 if (std::find(outputs.begin(), outputs.end(), i) != outputs.end())
                     in.fail(root["outputs"], "'" + system.variable(i).name + "' cannot be both an input and an output");
@@ -234,7 +244,7 @@ namespace singularis::mechanisms
         const YAML::Node &root = file.root;
         if (!root.IsMap())
             in.fail(root, "expected a mechanism description (a map with 'name' and either 'variables'/'equations' or 'kind'/'links'/'joints')");
-        in.checkKeys(root, {"name", "description", "seed", "constants", "variables", "equations", "inputs", "outputs",
+        in.checkKeys(root, {"name", "description", "seed", "constants", "variables", "equations", "inputs", "outputs", "auxiliary",
                             "kind", "links", "joints", "output", "planning", "geometry", "world", "allow_collision",
                             "validity"},
                      "a mechanism file");
@@ -250,9 +260,13 @@ namespace singularis::mechanisms
         if (!equationForm && !jointForm)
             in.fail(root, "expected either 'variables' and 'equations' (equation form) or 'kind', 'links' and 'joints' (joint form)");
         if (jointForm)
+        {
             for (const char *key : {"inputs", "outputs"})
                 if (root[key])
                     in.fail(root[key], std::string("'") + key + "' belongs to the equation form; in joint form mark joints 'actuated: true' and use 'output'");
+            if (root["auxiliary"])
+                in.fail(root["auxiliary"], "'auxiliary' belongs to the equation form (a joint-form formulation has no user variables)");
+        }
         file.formulation = equationForm ? readEquationForm(in, root) : readJointForm(in, root);
 
         const YAML::Node mobilityNode = equationForm ? (root["inputs"] ? root["inputs"] : root["variables"]) : root["joints"];

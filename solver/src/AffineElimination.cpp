@@ -98,13 +98,17 @@ namespace singularis::solver
                     }
                     ++count;
                     const double m = std::abs(row.a[j]);
+                    const Variable &candidate = system.variable(static_cast<int>(j));
+                    // An auxiliary variable goes first: eliminating it leaves the sized one
+                    // to be searched (and bisected) in its place.
+                    const bool auxiliaryFirst = pivot >= 0 && candidate.auxiliary && !system.variable(pivot).auxiliary;
+                    const bool sameKind = pivot < 0 || candidate.auxiliary == system.variable(pivot).auxiliary;
                     const bool wider = pivot >= 0 && m >= (1.0 - 1e-9) * best &&
-                                       system.variable(static_cast<int>(j)).range.width() >
-                                           system.variable(pivot).range.width();
-                    if (m > (1.0 + 1e-9) * best || wider)
+                                       candidate.range.width() > system.variable(pivot).range.width();
+                    if (auxiliaryFirst || (sameKind && (m > (1.0 + 1e-9) * best || wider)))
                     {
                         pivot = static_cast<int>(j);
-                        best = std::max(best, m);
+                        best = auxiliaryFirst ? m : std::max(best, m);
                     }
                 }
                 if (count > 2)
@@ -144,7 +148,8 @@ namespace singularis::solver
             {
                 reducedIndex[i] = static_cast<int>(kept_.size());
                 kept_.push_back(static_cast<int>(i));
-                reduced_.addVariable(system.variable(static_cast<int>(i)).name, system.variable(static_cast<int>(i)).range);
+                const Variable &v = system.variable(static_cast<int>(i));
+                reduced_.setAuxiliary(reduced_.addVariable(v.name, v.range), v.auxiliary);
             }
 
         std::vector<Expression> values(n);
@@ -224,6 +229,8 @@ namespace singularis::solver
         double widest = 0.0;
         for (const auto &d : definitions_)
         {
+            if (system_.variable(d.variable).auxiliary)
+                continue;
             double side = 0.0, largest = -1.0;
             int j = -1;
             for (std::size_t t = 0; t < d.kept.size(); ++t)

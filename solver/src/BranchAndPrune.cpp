@@ -61,6 +61,9 @@ namespace singularis::solver
                     lp.minWidth = options.lpWidthRatio * options.sigma;
                     lp_ = std::make_unique<LinearRelaxation>(form_, lp);
                 }
+                for (std::size_t i = 0; i < n_; ++i)
+                    if (!system.variable(static_cast<int>(i)).auxiliary)
+                        sized_.push_back(i);
                 if (options.smear)
                     for (const auto &eq : system.equations())
                         for (int v : eq.function.variables())
@@ -105,12 +108,12 @@ namespace singularis::solver
                 return ratio;
             }
 
-            /** Widest side over the system's own variables (Size(B) of Algorithm 3.1), the
-                eliminated ones included. */
+            /** Widest side over the system's own variables but the auxiliary ones (Size(B) of
+                Algorithm 3.1), the eliminated ones included. */
             double size(const Box &box) const
             {
                 double s = 0.0;
-                for (std::size_t i = 0; i < n_; ++i)
+                for (const std::size_t i : sized_)
                     s = std::max(s, box[i].width());
                 if (elimination_)
                 {
@@ -170,12 +173,13 @@ namespace singularis::solver
 
         private:
             /** The widest original variable, or the one of largest smear max_i |∂f_i/∂x_j|·w_j among
-                those wider than σ; auxiliaries are never bisected. When an eliminated variable is
-                wider, the kept variable that contributes most to its side. */
+                those wider than σ; auxiliaries (of the quadratic form, or marked so in the system)
+                are never bisected. When an eliminated variable is wider, the kept variable that
+                contributes most to its side. Called only when size(box) > σ, so sized_ is not empty. */
             std::size_t splitVariable(const Box &box, Workspace &ws) const
             {
-                std::size_t widest = 0;
-                for (std::size_t i = 1; i < n_; ++i)
+                std::size_t widest = sized_.front();
+                for (const std::size_t i : sized_)
                     if (box[i].width() > box[widest].width())
                         widest = i;
                 if (elimination_)
@@ -195,7 +199,7 @@ namespace singularis::solver
                         ws.smear[j] = std::max(ws.smear[j], s);
                 }
                 std::size_t best = widest;
-                for (std::size_t i = 0; i < n_; ++i)
+                for (const std::size_t i : sized_)
                     if (box[i].width() > options_.sigma && ws.smear[i] > ws.smear[best])
                         best = i;
                 return best;
@@ -209,6 +213,7 @@ namespace singularis::solver
             std::unique_ptr<LinearRelaxation> lp_;
             std::size_t n_;
             std::vector<std::pair<int, Expression>> derivatives_;
+            std::vector<std::size_t> sized_;  ///< the variables that are not auxiliary
         };
 
         bool lexicographicallyLess(const SolutionBox &a, const SolutionBox &b)

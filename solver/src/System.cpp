@@ -17,6 +17,11 @@ namespace singularis::solver
         return static_cast<int>(variables_.size()) - 1;
     }
 
+    void System::setAuxiliary(int index, bool auxiliary)
+    {
+        variables_.at(static_cast<std::size_t>(index)).auxiliary = auxiliary;
+    }
+
     void System::addEquation(const Expression &function, const std::string &label)
     {
         const int row = static_cast<int>(equations_.size());

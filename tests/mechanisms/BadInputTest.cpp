@@ -33,6 +33,8 @@ namespace
         {"expression-syntax.yaml", "expected"},
         {"missing-name.yaml", "needs the key 'name'"},
         {"duplicate-key.yaml", "is given twice"},
+        {"auxiliary-input.yaml", "cannot be auxiliary"},
+        {"auxiliary-all.yaml", "at least one variable that is not auxiliary"},
     };
 }
 

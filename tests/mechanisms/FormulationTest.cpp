@@ -7,6 +7,7 @@
 #include "singularis/mechanisms/InputError.h"
 #include "singularis/mechanisms/JointFormulation.h"
 #include "singularis/mechanisms/Kinematics.h"
+#include "singularis/mechanisms/SingularitySystem.h"
 
 using namespace singularis;
 using mechanisms::JointType;
@@ -73,6 +74,20 @@ TEST(Formulation, SystemSizesMatchTheBook)
     EXPECT_EQ(rrr.formulation->loopCount(), 2);
     EXPECT_EQ(rrr.formulation->velocity().rows, 9);
     EXPECT_EQ(rrr.formulation->velocity().cols, 12);
+}
+
+TEST(Formulation, AuxiliaryVariablesAreMarkedAndStaySoInSingularitySystems)
+{
+    const auto file = mechanisms::loadMechanismFile(std::string(SINGULARIS_TEST_DATA_DIR) + "/auxiliary-circle.yaml");
+    mechanisms::checkMobility(file);
+    const solver::System &s = file.formulation->system();
+    ASSERT_EQ(s.numVariables(), 3U);
+    EXPECT_FALSE(s.variable(0).auxiliary);
+    EXPECT_FALSE(s.variable(1).auxiliary);
+    EXPECT_TRUE(s.variable(2).auxiliary);
+    const auto forward = mechanisms::buildSingularitySystem(*file.formulation, mechanisms::SingularitySet::Forward);
+    EXPECT_TRUE(forward.system.variable(2).auxiliary);
+    EXPECT_FALSE(forward.system.variable(3).auxiliary);  // the first λ component
 }
 
 TEST(Formulation, UnderActuatedFiveBarIsRejected)

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -173,4 +174,73 @@ TEST(AffineElimination, LeavesALinearSystemWithNoVariableLeftAlone)
     const BoxSet set = branchAndPrune(s, options);
     ASSERT_EQ(set.boxes.size(), 1U);
     EXPECT_TRUE(set.boxes[0].box[0].contains(0.5) && set.boxes[0].box[1].contains(0.5));
+}
+
+namespace
+{
+    /** The unit circle x² + y² = 1 written with a user variable r = 10·x, auxiliary or not. */
+    System scaledCircle(bool auxiliary)
+    {
+        System s;
+        s.addVariable("x", {-2, 2});
+        s.addVariable("y", {-2, 2});
+        const int r = s.addVariable("r", {-20, 20});
+        s.setAuxiliary(r, auxiliary);
+        s.addEquation(var(2) * var(2) / 100.0 + var(1) * var(1) - 1.0, "circle through r");
+        s.addEquation(var(2) - 10.0 * var(0), "r = 10 x");
+        return s;
+    }
+}
+
+TEST(AffineElimination, EliminatesAnAuxiliaryVariableBeforeASizedOne)
+{
+    // r − 10·x = 0: by coefficient x would go; r is auxiliary, so r is the one defined.
+    const System sizedSystem = scaledCircle(false), auxiliarySystem = scaledCircle(true);
+    const AffineElimination sized(sizedSystem), auxiliary(auxiliarySystem);
+    ASSERT_EQ(sized.numEliminated(), 1U);
+    EXPECT_EQ(sized.keptVariables(), (std::vector<int>{1, 2}));
+    ASSERT_EQ(auxiliary.numEliminated(), 1U);
+    EXPECT_EQ(auxiliary.keptVariables(), (std::vector<int>{0, 1}));
+    EXPECT_FALSE(auxiliary.reduced().variable(0).auxiliary);
+    int contributor = -1;
+    EXPECT_EQ(auxiliary.widestEliminatedSide({{-1, 1}, {-1, 1}}, contributor), 0.0);  // r does not count
+}
+
+TEST(BranchAndPrune, AuxiliarySidesAreNeitherBoundedBySigmaNorBisected)
+{
+    for (const bool eliminate : {true, false})
+    {
+        BranchAndPruneOptions options;
+        options.sigma = 0.1;
+        options.eliminateAffine = eliminate;
+        const BoxSet sized = branchAndPrune(scaledCircle(false), options);
+        const BoxSet auxiliary = branchAndPrune(scaledCircle(true), options);
+        ASSERT_TRUE(sized.stats.complete && auxiliary.stats.complete);
+        // σ bounds r too: x is cut ten times finer than y needs.
+        double widestR = 0.0;
+        for (const auto &b : sized.boxes)
+        {
+            EXPECT_LE(widestSide(b.box), 0.1);
+            widestR = std::max(widestR, b.box[2].width());
+        }
+        for (const auto &b : auxiliary.boxes)
+        {
+            EXPECT_LE(std::max(b.box[0].width(), b.box[1].width()), 0.1);
+            widestR = std::max(widestR, b.box[2].width());
+        }
+        EXPECT_GT(widestR, 0.1) << "eliminate " << eliminate;
+        EXPECT_LT(2 * auxiliary.boxes.size(), sized.boxes.size()) << "eliminate " << eliminate;
+        // Both cover the circle, r included.
+        for (int k = 0; k < 360; ++k)
+        {
+            const double t = 2.0 * M_PI * (k + 0.5) / 360.0, p[3] = {std::cos(t), std::sin(t), 10.0 * std::cos(t)};
+            for (const BoxSet *set : {&sized, &auxiliary})
+                EXPECT_TRUE(std::any_of(set->boxes.begin(), set->boxes.end(), [&](const SolutionBox &b) {
+                    for (int i = 0; i < 3; ++i)
+                        if (p[i] < b.box[i].lo - 1e-9 || p[i] > b.box[i].hi + 1e-9)
+                            return false;
+                    return true;
+                })) << "t = " << t << ", eliminate " << eliminate;
+        }
+    }
 }

@@ -15,7 +15,9 @@ namespace singularis::solver
         linear equations x = a·y + b. Here every equation of degree 1 that has (after the earlier
         eliminations are substituted) one or two variables, e.g. q1 − p = 0 of a leg vector or
         the velocity row m_q1 − m_p = 0 it gives, defines the one with the larger coefficient
-        (ties: the wider range): x_k = c·x_j + d with |c| ≤ 1, so its side is at most x_j's. The
+        (ties: the wider range): x_k = c·x_j + d with |c| ≤ 1, so its side is at most x_j's. An
+        auxiliary variable (Variable::auxiliary) is eliminated before any other, so a variable
+        that counts in the box size is only ever defined through variables that count too. The
         rows are swept until none of them qualifies. Rows of three or more variables stay: the
         linear relaxation of x_k² over its own range is tighter than that of a combination of
         several variables' squares and products.
@@ -54,8 +56,9 @@ namespace singularis::solver
             intersected with its range. */
         Box expand(const Box &reducedBox) const;
 
-        /** The widest side of expand(\e reducedBox) among the eliminated variables (0 when none),
-            and in \e contributor the reduced variable j with the largest |c_j|·w_j in it. */
+        /** The widest side of expand(\e reducedBox) among the eliminated variables that are not
+            auxiliary (0 when none), and in \e contributor the reduced variable j with the largest
+            |c_j|·w_j in it. */
         double widestEliminatedSide(const Box &reducedBox, int &contributor) const;
 
     private:

@@ -12,7 +12,7 @@ namespace singularis::solver
     /** Parameters of Algorithm 3.1. */
     struct BranchAndPruneOptions
     {
-        double sigma = 0.05;  ///< σ: a box whose widest side is ≤ σ is a solution box
+        double sigma = 0.05;  ///< σ: a box whose widest side (auxiliaries excepted) is ≤ σ is a solution box
         double rho = 0.9;     ///< ρ: shrinking repeats while the volume ratio stays ≤ ρ
         unsigned threads = 1; ///< work-queue threads (Sect. 3.3.4); the solution set is identical for any N
         double timeLimit = std::numeric_limits<double>::infinity();  ///< seconds
@@ -43,7 +43,8 @@ namespace singularis::solver
         canonical form (3.18)–(3.20) (QuadraticForm); each box is shrunk by the interval HC4
         contractor, then repeatedly by the linear relaxation of Fig. 3.3 solved with CLP (LP1/LP2,
         LinearRelaxation) followed by HC4, while the volume ratio stays ≤ ρ and the box is wider
-        than σ. A box whose widest side over the system's variables is ≤ σ is a solution box
+        than σ. A box whose widest side over the system's variables, the auxiliary ones
+        (Variable::auxiliary) excepted, is ≤ σ is a solution box
         (certified by Newton, NewtonCertification.h); any other is bisected at the midpoint of its
         widest original variable (or of largest smear; when an eliminated variable is the widest,
         at the kept variable that contributes most to its side); auxiliaries are never bisected.

@@ -19,6 +19,10 @@ namespace singularis::solver
     {
         std::string name;
         Interval range;
+        /** Introduced only to write the equations (e.g. r = a × q, a scaled determinant): solved
+            for like any other, but branch and prune neither counts its side in the box size σ
+            nor bisects it, as for the auxiliaries of the quadratic form (3.18)–(3.20). */
+        bool auxiliary = false;
     };
 
     /** One equation f(x) = 0 of a system, with a label saying where it comes from. */
@@ -43,6 +47,9 @@ namespace singularis::solver
         /** Adds a variable and returns its index; throws std::invalid_argument on a duplicate
             name or an empty/non-finite range. */
         int addVariable(const std::string &name, Interval range);
+
+        /** Marks variable \e index auxiliary (Variable::auxiliary); throws std::out_of_range. */
+        void setAuxiliary(int index, bool auxiliary = true);
 
         /** Adds an equation f = 0 over the variables added so far. */
         void addEquation(const Expression &function, const std::string &label = {});
