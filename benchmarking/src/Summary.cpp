@@ -37,7 +37,7 @@ namespace singularis::benchmarking
             PlannerSummary s;
             s.planner = p.name;
             s.runs = static_cast<unsigned>(p.runs.size());
-            std::vector<double> time, cpu, charts, length;
+            std::vector<double> time, cpu, search, charts, length;
             s.minClearance = INFINITY;
             for (const auto &run : p.runs)
             {
@@ -49,6 +49,8 @@ namespace singularis::benchmarking
                 time.push_back(value(run, "time REAL"));
                 cpu.push_back(value(run, "cpu time REAL"));
                 charts.push_back(value(run, "charts INTEGER"));
+                if (run.count("search time REAL"))
+                    search.push_back(value(run, "search time REAL"));
                 if (solved)
                 {
                     length.push_back(value(run, "dense length REAL"));
@@ -58,6 +60,7 @@ namespace singularis::benchmarking
             s.medianTime = median(time);
             s.medianCpu = median(cpu);
             s.medianCharts = median(charts);
+            s.medianSearch = search.empty() ? std::nan("") : median(search);
             s.medianLength = median(length);
             if (!std::isfinite(s.minClearance))
                 s.minClearance = std::nan("");

@@ -10,7 +10,8 @@ description: >
   (3RPR.links) have the same leg lengths (15.38, 12): the path changes the assembly mode without
   meeting a forward singularity. The CuikSuite bounds its scaled determinant variable by
   |b| <= 0.05 (b = 0.0256 at the start, half the bound); b_max here keeps the same ratio for
-  det(Phi_y): |b(q_s)| / b_max = 0.511. r = 0.75 and epsilon = 0.25 as in 3RPR_full.param.
+  det(Phi_y): |b(q_s)| / b_max = 0.511. r = 0.75 and epsilon = 0.25 as in 3RPR_full.param,
+  and alpha = acos(0.6) for the CuikSuite's default CE = 0.4 (|det(Phi_i^T Phi_j)| >= 1 - CE).
 constants:
   a2x: 15.91
   a3y: 10
@@ -61,5 +62,6 @@ planning:
   b_max: 3.125e-6
   r: 0.75
   epsilon: 0.25
+  alpha: 0.9273
   time_limit: 60
   plot: [L2, L3]

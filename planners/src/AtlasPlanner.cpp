@@ -283,6 +283,7 @@ namespace singularis::planners
     {
         checkValidity();
         noPathProved_ = false;
+        searchSeconds_ = 0.0;
         chartPath_.clear();
         pis_.restart();  // every solve() plans from the first start (the atlas may be kept)
         const ompl::base::State *startState = pis_.nextStart();
@@ -337,7 +338,11 @@ namespace singularis::planners
             bool stopped = false;
             std::vector<int> path;
             if (startChart >= 0 && goalChart >= 0)
+            {
+                const ompl::time::point began = ompl::time::now();
                 path = search(startChart, goalChart, xg, !fullAtlas_, ptc, stopped);
+                searchSeconds_ += ompl::time::seconds(ompl::time::now() - began);
+            }
             if (stopped)
             {
                 OMPL_INFORM("%s: stopped after %zu charts%s", getName().c_str(), atlas_->chartCount(),

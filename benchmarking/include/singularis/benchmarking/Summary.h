@@ -17,6 +17,7 @@ namespace singularis::benchmarking
         unsigned noPathProved = 0;
         double medianTime = 0;     ///< wall seconds, all runs
         double medianCpu = 0;      ///< CPU seconds, all runs
+        double medianSearch = 0;   ///< AtlasPlanner::searchSeconds(), all runs (NaN: not an atlas planner)
         double medianCharts = 0;
         double medianLength = 0;   ///< dense path length, solved runs
         double minClearance = 0;   ///< least min |det L_y| over the solved runs

@@ -115,6 +115,13 @@ namespace singularis::planners
         {
             return noPathProved_;
         }
+        /** Seconds the last solve() spent in the search of Algorithm 5.1 (lines 4–35, chart
+            expansion included), without the start and goal charts and the path refinement: the
+            part of the run the CuikSuite times. */
+        double searchSeconds() const
+        {
+            return searchSeconds_;
+        }
         /** The atlas of the last solve() (null before). */
         const Atlas *atlas() const
         {
@@ -166,6 +173,7 @@ namespace singularis::planners
         std::set<std::pair<int, int>> invalidTransitions_;
         std::vector<int> chartPath_;
         bool noPathProved_ = false;
+        double searchSeconds_ = 0.0;
         std::atomic<std::size_t> progressCharts_{0};  ///< read by OMPL's progress thread
         mutable std::vector<ompl::base::State *> dataStates_;  ///< chart centres lent to PlannerData
     };
