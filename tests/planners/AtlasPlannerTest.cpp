@@ -109,6 +109,9 @@ TEST_F(AtlasAStar, SinusoidPathNeverChangesSignOfDet)  // Sect. 5.4, Fig. 5.6
     EXPECT_LE(c.maxStep, planner->getDelta() + 1e-12);
     EXPECT_LT((states.front() - constraint->lift(p.qs)).norm(), 1e-9);
     EXPECT_LT((states.back() - constraint->lift(p.qg)).norm(), 1e-9);
+    // The search is a part of solve(): the start and goal charts and the refinement are not in it.
+    EXPECT_GT(planner->searchSeconds(), 0.0);
+    EXPECT_LT(planner->searchSeconds(), ss->getLastPlanComputationTime());
     std::cout << "charts " << planner->atlas()->chartCount() << " time " << ss->getLastPlanComputationTime()
               << " states " << states.size() << " length " << ss->getSolutionPath().length() << "\n";
 }
