@@ -113,6 +113,7 @@ namespace singularis::benchmarking
                 charts = atlas->atlas() ? atlas->atlas()->chartCount() : 0;
                 noPath = atlas->noPathProved();
                 run["search time REAL"] = real(atlas->searchSeconds());
+                run["solve time REAL"] = real(atlas->solveSeconds());
             }
             run["charts INTEGER"] = std::to_string(charts);
             run["no_path_proved BOOLEAN"] = noPath ? "1" : "0";

@@ -37,7 +37,7 @@ namespace singularis::benchmarking
             PlannerSummary s;
             s.planner = p.name;
             s.runs = static_cast<unsigned>(p.runs.size());
-            std::vector<double> time, cpu, search, charts, length;
+            std::vector<double> time, cpu, search, solve, charts, length;
             s.minClearance = INFINITY;
             for (const auto &run : p.runs)
             {
@@ -51,6 +51,8 @@ namespace singularis::benchmarking
                 charts.push_back(value(run, "charts INTEGER"));
                 if (run.count("search time REAL"))
                     search.push_back(value(run, "search time REAL"));
+                if (run.count("solve time REAL"))
+                    solve.push_back(value(run, "solve time REAL"));
                 if (solved)
                 {
                     length.push_back(value(run, "dense length REAL"));
@@ -61,6 +63,7 @@ namespace singularis::benchmarking
             s.medianCpu = median(cpu);
             s.medianCharts = median(charts);
             s.medianSearch = search.empty() ? std::nan("") : median(search);
+            s.medianSolve = solve.empty() ? std::nan("") : median(solve);
             s.medianLength = median(length);
             if (!std::isfinite(s.minClearance))
                 s.minClearance = std::nan("");

@@ -85,7 +85,8 @@ namespace
                 std::cout << std::left << std::setw(24) << name << std::setw(34) << (s.planner + "@" + space) << std::right
                           << std::setw(5) << s.solved << "/" << std::setw(3) << s.runs << std::setw(6) << s.noPathProved
                           << std::setw(6) << s.verified << std::fixed << std::setprecision(4) << std::setw(11)
-                          << s.medianTime << std::setw(10) << s.medianCpu << std::setw(10) << s.medianSearch
+                          << s.medianTime << std::setw(10) << s.medianCpu << std::setw(10) << s.medianSolve
+                          << std::setw(10) << s.medianSearch
                           << std::setw(9) << std::setprecision(0)
                           << s.medianCharts << std::setprecision(3) << std::setw(10) << s.medianLength << "\n"
                           << std::flush;
@@ -160,7 +161,7 @@ int main(int argc, char **argv)
     ompl::tools::Benchmark::Request request(vm["time-limit"].as<double>(), 4096.0, vm["runs"].as<unsigned>(), 0.05,
                                             false, false, false);
     std::cout << std::left << std::setw(24) << "problem" << std::setw(34) << "planner@space" << std::right << std::setw(9)
-              << "solved" << std::setw(6) << "none" << std::setw(6) << "ok" << std::setw(11) << "median s" << std::setw(10) << "cpu s" << std::setw(10) << "search s" << std::setw(9) << "charts"
+              << "solved" << std::setw(6) << "none" << std::setw(6) << "ok" << std::setw(11) << "median s" << std::setw(10) << "cpu s" << std::setw(10) << "solve s" << std::setw(10) << "search s" << std::setw(9) << "charts"
               << std::setw(10) << "length" << "\n";
     try
     {

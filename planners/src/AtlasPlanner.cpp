@@ -281,6 +281,14 @@ namespace singularis::planners
 
     ompl::base::PlannerStatus AtlasPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
+        const ompl::time::point began = ompl::time::now();
+        const ompl::base::PlannerStatus status = plan(ptc);
+        solveSeconds_ = ompl::time::seconds(ompl::time::now() - began);
+        return status;
+    }
+
+    ompl::base::PlannerStatus AtlasPlanner::plan(const ompl::base::PlannerTerminationCondition &ptc)
+    {
         checkValidity();
         noPathProved_ = false;
         searchSeconds_ = 0.0;

@@ -39,7 +39,8 @@ namespace singularis::state_spaces
         for (const Derivative &d : derivatives_)
             if (std::find(derivativeRows_.begin(), derivativeRows_.end(), d.row) == derivativeRows_.end())
                 derivativeRows_.push_back(d.row);
-        eliminateConstantRows();
+        if (size_ > kCofactorOrder)
+            eliminateConstantRows();
         entryTape_ = solver::ExpressionTape(entries);
         derivativeTape_ = solver::ExpressionTape(derivatives);
         values_.resize(std::max(entries.size(), derivatives.size()));
@@ -51,6 +52,33 @@ namespace singularis::state_spaces
 
     namespace
     {
+        /** det of a block of order 1–3, its cofactor expansion. */
+        double cofactorDeterminant(const Eigen::MatrixXd &m)
+        {
+            if (m.rows() == 1)
+                return m(0, 0);
+            if (m.rows() == 2)
+                return m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+            return m(0, 0) * (m(1, 1) * m(2, 2) - m(1, 2) * m(2, 1)) - m(0, 1) * (m(1, 0) * m(2, 2) - m(1, 2) * m(2, 0)) +
+                   m(0, 2) * (m(1, 0) * m(2, 1) - m(1, 1) * m(2, 0));
+        }
+
+        /** adj(m) of order 1–3, the transposed matrix of cofactors: a polynomial in the entries,
+            exact on the singularity locus too. */
+        void cofactorAdjugate(const Eigen::MatrixXd &m, Eigen::MatrixXd &adjugate)
+        {
+            const auto n = m.rows();
+            if (n == 1)
+                adjugate(0, 0) = 1.0;
+            else if (n == 2)
+                adjugate << m(1, 1), -m(0, 1), -m(1, 0), m(0, 0);
+            else
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j)
+                        adjugate(i, j) = m((j + 1) % 3, (i + 1) % 3) * m((j + 2) % 3, (i + 2) % 3) -
+                                         m((j + 1) % 3, (i + 2) % 3) * m((j + 2) % 3, (i + 1) % 3);
+        }
+
         /** The sign of the permutation i ↦ order[i]. */
         double permutationSign(const std::vector<int> &order)
         {
@@ -142,8 +170,13 @@ namespace singularis::state_spaces
             for (std::size_t i = 0; i < entries_.size(); ++i)
                 matrix_(entries_[i].row, entries_[i].column) = values_[i];
             matrixReady_ = true;
-            lu_.compute(matrix_);
-            det_ = lu_.determinant();
+            if (size_ <= kCofactorOrder)
+                det_ = cofactorDeterminant(matrix_);
+            else
+            {
+                lu_.compute(matrix_);
+                det_ = lu_.determinant();
+            }
         }
         else
             det_ = 1.0;
@@ -156,9 +189,9 @@ namespace singularis::state_spaces
         if (adjugateReady_)
             return;
         adjugateReady_ = true;
-        if (size_ == 1)
+        if (size_ <= kCofactorOrder)
         {
-            adjugate_(0, 0) = 1.0;
+            cofactorAdjugate(matrix_, adjugate_);
             return;
         }
         // The pivots of the LU say how far L is from singular, for free (an rcond estimate would

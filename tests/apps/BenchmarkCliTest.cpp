@@ -81,6 +81,11 @@ TEST(BenchmarkCli, SinusoidLogBecomesAPlannerArenaDbWithTheExtraProperties)
                       "MIN(min_abs_det_Ly) >= 1.0/12, MAX(residual_max) < 1e-8 FROM runs r JOIN plannerConfigs p "
                       "ON r.plannerid = p.id WHERE p.name LIKE '%Atlas%' GROUP BY p.name ORDER BY p.name"),
               "geometric_AtlasAStar|2|2|0|1|1|1\ngeometric_AtlasGBF|2|2|0|1|1|1\n");
+    // Inside OMPL's run time: the planner's own solve(), and inside that its search.
+    EXPECT_EQ(sql(db, "SELECT p.name, SUM(search_time > 0 AND search_time < solve_time AND solve_time <= time) "
+                      "FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE p.name LIKE '%Atlas%' "
+                      "GROUP BY p.name ORDER BY p.name"),
+              "geometric_AtlasAStar|2\ngeometric_AtlasGBF|2\n");
     // The property is 0 for runs without an exact solution.
     EXPECT_EQ(sql(db, "SELECT COUNT(*) FROM runs WHERE status <> 6 AND path_verified = 1"), "0\n");
 }

@@ -111,7 +111,8 @@ TEST_F(AtlasAStar, SinusoidPathNeverChangesSignOfDet)  // Sect. 5.4, Fig. 5.6
     EXPECT_LT((states.back() - constraint->lift(p.qg)).norm(), 1e-9);
     // The search is a part of solve(): the start and goal charts and the refinement are not in it.
     EXPECT_GT(planner->searchSeconds(), 0.0);
-    EXPECT_LT(planner->searchSeconds(), ss->getLastPlanComputationTime());
+    EXPECT_LT(planner->searchSeconds(), planner->solveSeconds());
+    EXPECT_LE(planner->solveSeconds(), ss->getLastPlanComputationTime());
     std::cout << "charts " << planner->atlas()->chartCount() << " time " << ss->getLastPlanComputationTime()
               << " states " << states.size() << " length " << ss->getSolutionPath().length() << "\n";
 }

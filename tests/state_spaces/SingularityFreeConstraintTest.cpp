@@ -1,4 +1,5 @@
 // The singularity-free manifold M of Sect. 5.2 as an OMPL constraint.
+#include <numeric>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -166,4 +167,57 @@ TEST(VelocityDeterminant, JacobiGradientStaysFiniteOnTheSingularityLocus)
         EXPECT_NEAR(g[1], -2 * q[1], 1e-12);
     }
     EXPECT_THROW(state_spaces::VelocityDeterminant(L, {0}, 2), std::invalid_argument);
+}
+
+TEST(VelocityDeterminant, CofactorAndFactorisedBlocksGiveEigensDeterminantAndItsDerivatives)
+{
+    // Blocks of order 1–3 (cofactors) and 4–5 (LU, with a constant row eliminated), entries
+    // affine and quadratic in three variables; reference: Eigen's determinant and central
+    // differences of it.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> coefficient(-1.0, 1.0);
+    const auto x = [](int k) { return solver::Expression::variable(k); };
+    for (int n = 1; n <= 5; ++n)
+    {
+        mechanisms::VelocityEquation L;
+        L.rows = L.cols = n;
+        std::vector<Eigen::Vector4d> affine;  // entry = c0 + c1 x0 + c2 x1 + c3 x2·x0
+        for (int e = 0; e < n * n; ++e)
+        {
+            Eigen::Vector4d c(coefficient(rng) + (e % (n + 1) == 0 ? 2.0 : 0.0), coefficient(rng), coefficient(rng),
+                              coefficient(rng));
+            if (n >= 4 && e < n)
+                c.tail(3).setZero();  // row 0 is constant
+            affine.push_back(c);
+            L.entries.push_back(c[0] + c[1] * x(0) + c[2] * x(1) + c[3] * x(2) * x(0));
+        }
+        const auto reference = [&](const Eigen::Vector3d &q) {
+            Eigen::MatrixXd m(n, n);
+            for (int e = 0; e < n * n; ++e)
+            {
+                const Eigen::Vector4d &c = affine[static_cast<std::size_t>(e)];
+                m(e / n, e % n) = c[0] + c[1] * q[0] + c[2] * q[1] + c[3] * q[2] * q[0];
+            }
+            return m.determinant();
+        };
+        std::vector<int> columns(static_cast<std::size_t>(n));
+        std::iota(columns.begin(), columns.end(), 0);
+        const state_spaces::VelocityDeterminant det(L, columns, 3);
+        Eigen::VectorXd g(3);
+        for (int trial = 0; trial < 5; ++trial)
+        {
+            const Eigen::Vector3d q(coefficient(rng), coefficient(rng), coefficient(rng));
+            const double expected = reference(q);
+            EXPECT_NEAR(det.value(q), expected, 1e-12 * std::max(1.0, std::abs(expected))) << "order " << n;
+            EXPECT_NEAR(det.valueAndGradient(q, g), expected, 1e-12 * std::max(1.0, std::abs(expected)));
+            for (int k = 0; k < 3; ++k)
+            {
+                const double h = 1e-6;
+                Eigen::Vector3d qp = q, qm = q;
+                qp[k] += h;
+                qm[k] -= h;
+                EXPECT_NEAR(g[k], (reference(qp) - reference(qm)) / (2.0 * h), 1e-7) << "order " << n << ", q" << k;
+            }
+        }
+    }
 }

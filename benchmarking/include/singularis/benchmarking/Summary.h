@@ -18,6 +18,7 @@ namespace singularis::benchmarking
         double medianTime = 0;     ///< wall seconds, all runs
         double medianCpu = 0;      ///< CPU seconds, all runs
         double medianSearch = 0;   ///< AtlasPlanner::searchSeconds(), all runs (NaN: not an atlas planner)
+        double medianSolve = 0;    ///< AtlasPlanner::solveSeconds(), all runs (NaN: not an atlas planner)
         double medianCharts = 0;
         double medianLength = 0;   ///< dense path length, solved runs
         double minClearance = 0;   ///< least min |det L_y| over the solved runs

@@ -122,6 +122,14 @@ namespace singularis::planners
         {
             return searchSeconds_;
         }
+        /** Wall seconds of the last solve() as a whole, measured inside it (start and goal charts,
+            search and refinement). OMPL's benchmark "time REAL" adds its own thread handling to
+            this: the periodic termination-condition thread it starts sleeps in 1 ms steps, and
+            joining it adds up to 1 ms to every run. */
+        double solveSeconds() const
+        {
+            return solveSeconds_;
+        }
         /** The atlas of the last solve() (null before). */
         const Atlas *atlas() const
         {
@@ -148,6 +156,8 @@ namespace singularis::planners
         /** Best-first search from chart `start` to chart `goal` (Algorithm 5.1, lines 4–31); expands
             popped charts when `expand`. Returns the chart path, empty when the open set ran out;
             sets `stopped` when ptc or max_charts interrupted it. */
+        /** solve() without its timing. */
+        ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition &ptc);
         std::vector<int> search(int start, int goal, const Eigen::VectorXd &xGoal, bool expand,
                                 const ompl::base::PlannerTerminationCondition &ptc, bool &stopped);
         /** Appends the refined, checked states of the segment to `states`; false if one fails. */
@@ -174,6 +184,7 @@ namespace singularis::planners
         std::vector<int> chartPath_;
         bool noPathProved_ = false;
         double searchSeconds_ = 0.0;
+        double solveSeconds_ = 0.0;
         std::atomic<std::size_t> progressCharts_{0};  ///< read by OMPL's progress thread
         mutable std::vector<ompl::base::State *> dataStates_;  ///< chart centres lent to PlannerData
     };

@@ -19,6 +19,8 @@ namespace singularis::state_spaces
         the only ones the formula reads), or, when L_y is nearly singular (smallest LU pivot
         below 1e-11 times the largest), the SVD form
         adj(UΣVᵀ) = det(U)det(V)·V adj(Σ) Uᵀ, which stays finite on the singularity locus.
+        Blocks of order up to 3 take det and adj(L_y) from their cofactors instead, exact
+        everywhere and cheaper than any factorisation.
 
         Evaluation reuses scratch memory and remembers the last q, so F(x) and F_x(x) at the same
         point (one Newton step) factorise L_y once. Not thread-safe: use one per thread. */
@@ -53,6 +55,8 @@ namespace singularis::state_spaces
             int column;
             int variable;
         };
+
+        static constexpr int kCofactorOrder = 3;  ///< blocks up to this order use cofactors
 
         void eliminateConstantRows();
         void factorise(const Eigen::Ref<const Eigen::VectorXd> &q) const;
