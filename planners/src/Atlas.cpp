@@ -170,8 +170,8 @@ namespace singularis::planners
         Eigen::VectorXd &d = newtonStep_;
         d = b.centre() - a.centre();
         Eigen::VectorXd &ca = parametersA_, &cb = parametersB_;
-        ca.noalias() = a.basis().transpose() * d;
-        cb.noalias() = -(b.basis().transpose() * d);
+        ca.noalias() = a.basis().transpose().lazyProduct(d);
+        cb.noalias() = -b.basis().transpose().lazyProduct(d);
         const double r = parameters_.radius;
         if (ca.norm() >= 2.0 * r && cb.norm() >= 2.0 * r)
             return;
@@ -196,7 +196,7 @@ namespace singularis::planners
     {
         const Chart &c = charts_[chart];
         tangentPoint_ = c.centre();  // Eq. (5.6): x_j^i = x_i + Φ_i s
-        tangentPoint_.noalias() += c.basis() * s;
+        tangentPoint_.noalias() += c.basis().lazyProduct(s);
         x = tangentPoint_;
         return project(chart, s, x);
     }
@@ -206,11 +206,12 @@ namespace singularis::planners
     {
         const Chart &c = charts_[chart];
         tangentPoint_ = c.centre();
-        tangentPoint_.noalias() += c.basis() * s;
+        tangentPoint_.noalias() += c.basis().lazyProduct(s);
         // near + Φ_i(s − Φ_iᵀ(near − x_i)) satisfies the chart equation of (5.7) exactly.
         newtonStep_ = tangentPoint_ - near;
         x = near;
-        x.noalias() += c.basis() * (c.basis().transpose() * newtonStep_);
+        chartStep_.noalias() = c.basis().transpose().lazyProduct(newtonStep_);
+        x.noalias() += c.basis().lazyProduct(chartStep_);
         return project(chart, s, x);
     }
 
@@ -233,7 +234,7 @@ namespace singularis::planners
             // Eq. (5.7): F(x) = 0 and Φ_iᵀ(x − x_j^i) = 0.
             constraint_->function(x, newtonRhs_.head(k));
             newtonStep_ = x - tangentPoint_;
-            newtonRhs_.tail(manifold_).noalias() = c.basis().transpose() * newtonStep_;
+            newtonRhs_.tail(manifold_).noalias() = c.basis().transpose().lazyProduct(newtonStep_);
             const double residual = newtonRhs_.norm();
             if (!std::isfinite(residual))
                 return false;
@@ -338,24 +339,30 @@ namespace singularis::planners
         const Eigen::VectorXd start = from;
         const Eigen::VectorXd direction = to - from;
         const int pieces = std::max(1, static_cast<int>(std::ceil(direction.norm() / delta)));
-        Eigen::VectorXd previous = start;
+        // Newton starts from the secant through the two previous points (equal steps in t), one
+        // order closer to M than the previous point itself.
+        Eigen::VectorXd previous = start, before = start, near(ambient_);
         for (int k = 1; k <= pieces; ++k)
         {
             const double t0 = static_cast<double>(k - 1) / pieces, t1 = static_cast<double>(k) / pieces;
-            if (!refineInterval(owner, start, direction, t0, previous, t1, delta, 0, points))
+            near = previous;
+            if (k > 1)
+                near += previous - before;
+            if (!refineInterval(owner, start, direction, t0, previous, near, t1, delta, 0, points))
                 return false;
+            before.swap(previous);
             previous = points.back();
         }
         return true;
     }
 
     bool Atlas::refineInterval(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &direction, double t0,
-                               const Eigen::VectorXd &x0, double t1, double delta, int depth,
-                               std::vector<Eigen::VectorXd> &points) const
+                               const Eigen::VectorXd &x0, const Eigen::VectorXd &near, double t1, double delta,
+                               int depth, std::vector<Eigen::VectorXd> &points) const
     {
         const Chart &c = charts_[owner];
         Eigen::VectorXd x1(ambient_);
-        if (!psi(owner, c.psiInverse(from + t1 * direction), x0, x1))
+        if (!psi(owner, c.psiInverse(from + t1 * direction), near, x1))
             return false;
         if ((x1 - x0).norm() <= delta)
         {
@@ -365,10 +372,10 @@ namespace singularis::planners
         if (depth >= 12)
             return false;
         const double tm = 0.5 * (t0 + t1);
-        if (!refineInterval(owner, from, direction, t0, x0, tm, delta, depth + 1, points))
+        if (!refineInterval(owner, from, direction, t0, x0, x0, tm, delta, depth + 1, points))
             return false;
         const Eigen::VectorXd xm = points.back();
-        return refineInterval(owner, from, direction, tm, xm, t1, delta, depth + 1, points);
+        return refineInterval(owner, from, direction, tm, xm, xm, t1, delta, depth + 1, points);
     }
 
     std::size_t Atlas::frontierCount() const

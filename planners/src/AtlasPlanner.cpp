@@ -158,7 +158,12 @@ namespace singularis::planners
 
     bool AtlasPlanner::acceptable(const Eigen::VectorXd &x, ompl::base::State *scratch) const
     {
-        if (!constraint_->isSatisfied(x) || !atlas_->inDomain(x))
+        return constraint_->isSatisfied(x) && validInDomain(x, scratch);
+    }
+
+    bool AtlasPlanner::validInDomain(const Eigen::VectorXd &x, ompl::base::State *scratch) const
+    {
+        if (!atlas_->inDomain(x))
             return false;
         scratch->as<StateType>()->copy(x);
         return si_->isValid(scratch);
@@ -172,10 +177,11 @@ namespace singularis::planners
         const std::size_t first = states.size();
         if (!atlas_->refineSegment(owner, from, to, delta_, states))
             return false;
+        // Each refined state passed the projection's own test, ‖F‖ ≤ the constraint's tolerance.
         ompl::base::State *scratch = si_->allocState();
         bool ok = true;
         for (std::size_t i = first; i < states.size() && ok; ++i)
-            ok = acceptable(states[i], scratch);
+            ok = validInDomain(states[i], scratch);
         si_->freeState(scratch);
         return ok;
     }

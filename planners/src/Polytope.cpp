@@ -47,6 +47,10 @@ namespace singularis::planners
             throw std::invalid_argument("chart domains need a manifold dimension between 1 and " +
                                         std::to_string(kMaxDimension));
         const int count = 1 << dimension;
+        // Room for the first cuts without reallocation: a chart has about 2n neighbours.
+        vertices_.reserve(2 * static_cast<std::size_t>(count));
+        edges_.reserve(2 * static_cast<std::size_t>(count * dimension / 2));
+        cuts_.reserve(2 * static_cast<std::size_t>(dimension) + 2);
         vertices_.resize(count);
         for (int mask = 0; mask < count; ++mask)
         {

@@ -159,7 +159,7 @@ namespace singularis::state_spaces
                          columnPosition_[static_cast<std::size_t>(entries_[i].column)]) = values_[i];
             const int constant = static_cast<int>(eliminated_.rows());
             schur_ = varying_.rightCols(schur_.cols());
-            schur_.noalias() -= varying_.leftCols(constant) * eliminated_;
+            schur_.noalias() -= varying_.leftCols(constant).lazyProduct(eliminated_);
             lu_.compute(schur_);
             det_ = constantFactor_ * lu_.determinant();
             matrixReady_ = false;

@@ -131,9 +131,12 @@ namespace singularis::planners
         int insertChart(const Eigen::VectorXd &x, Eigen::MatrixXd basis);
         void coordinate(int i, int j);
         std::vector<int> nearCharts(const Eigen::Ref<const Eigen::VectorXd> &x, double radius) const;
+        /** Appends ψ_owner of from + t·direction for t in (t0, t1], halving the interval until
+            consecutive points are at most `delta` apart; x0 is the point at t0 and Newton starts
+            from `near`. */
         bool refineInterval(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &direction,
-                            double t0, const Eigen::VectorXd &x0, double t1, double delta, int depth,
-                            std::vector<Eigen::VectorXd> &points) const;
+                            double t0, const Eigen::VectorXd &x0, const Eigen::VectorXd &near, double t1,
+                            double delta, int depth, std::vector<Eigen::VectorXd> &points) const;
 
         ompl::base::ConstraintPtr constraint_;
         ompl::base::RealVectorBounds domain_;
@@ -149,6 +152,7 @@ namespace singularis::planners
         mutable Eigen::VectorXd newtonRhs_;
         mutable Eigen::VectorXd newtonStep_;
         mutable Eigen::VectorXd tangentPoint_;
+        mutable Eigen::VectorXd chartStep_;  ///< psi() scratch in R^n
         mutable Eigen::MatrixXd jacobian_;
         mutable solver::DenseLu lu_;
         mutable solver::DenseLu chordLu_;  ///< [F_x(x_i); Φ_iᵀ] of chordChart_

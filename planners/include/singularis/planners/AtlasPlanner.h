@@ -165,6 +165,8 @@ namespace singularis::planners
                     std::vector<Eigen::VectorXd> &states) const;
         /** x satisfies the constraint, lies in D and is valid (`scratch` holds it as a state). */
         bool acceptable(const Eigen::VectorXd &x, ompl::base::State *scratch) const;
+        /** x lies in D and is valid. */
+        bool validInDomain(const Eigen::VectorXd &x, ompl::base::State *scratch) const;
         void freeDataStates() const;
         double heuristic(const Eigen::VectorXd &x, const Eigen::VectorXd &goal) const;
 
