@@ -153,11 +153,11 @@ namespace singularis::planners
 
     private:
         std::unique_ptr<Atlas> makeAtlas() const;
+        /** solve() without its timing. */
+        ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition &ptc);
         /** Best-first search from chart `start` to chart `goal` (Algorithm 5.1, lines 4–31); expands
             popped charts when `expand`. Returns the chart path, empty when the open set ran out;
             sets `stopped` when ptc or max_charts interrupted it. */
-        /** solve() without its timing. */
-        ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition &ptc);
         std::vector<int> search(int start, int goal, const Eigen::VectorXd &xGoal, bool expand,
                                 const ompl::base::PlannerTerminationCondition &ptc, bool &stopped);
         /** Appends the refined, checked states of the segment to `states`; false if one fails. */
