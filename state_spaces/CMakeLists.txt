@@ -4,6 +4,7 @@ find_package(fcl 0.7 REQUIRED)
 add_library(singularis_state_spaces
   src/VelocityDeterminant.cpp
   src/MinimumNormProjection.cpp
+  src/AffineElimination.cpp
   src/MechanismConstraint.cpp
   src/SingularityFreeConstraint.cpp
   src/WrenchFeasibleConstraint.cpp

@@ -1,6 +1,7 @@
 # Singularity-free planning (book ch. 5): constraints, atlas, planners, the `plan` command.
 singularis_test(test_planning
   state_spaces/SingularityFreeConstraintTest.cpp
+  state_spaces/AffineEliminationTest.cpp
   state_spaces/WrenchFeasibleConstraintTest.cpp
   planners/PolytopeTest.cpp
   planners/AtlasTest.cpp

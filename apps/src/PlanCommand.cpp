@@ -64,7 +64,8 @@ namespace singularis::apps
               : formulation_(*problem.file.formulation)
               , equations_(problem.file.formulation, planners::fixedEquations(problem),
                            problem.avoid.value_or(problem.file.formulation->hasInputs() ? state_spaces::Avoid::Forward
-                                                                                        : state_spaces::Avoid::Inverse))
+                                                                                        : state_spaces::Avoid::Inverse),
+                           false)
               , plot_(plot)
             {
                 const int nq = equations_.configurationDimension();
@@ -173,17 +174,16 @@ namespace singularis::apps
         double residual = 0.0, length = 0.0;
         int signChanges = 0;
         double previousDet = 0.0;
-        Eigen::VectorXd F(c.getCoDimension());
         for (std::size_t k = 0; k < report.states.size(); ++k)
         {
             const Eigen::VectorXd &x = report.states[k];
-            const Eigen::VectorXd q = x.head(nq);
+            const Eigen::VectorXd q = c.configuration(x);
             nlohmann::json state = nlohmann::json::object();
             for (const bool outputs : {false, true})
                 for (const auto &[name, value] : f.coordinateValues(q, outputs))
                     state[name] = jsonNumber(value);
             if (problem.avoid)
-                state["b"] = jsonNumber(x[nq]);
+                state["b"] = jsonNumber(x[c.coordinateDimension()]);
             out["states"].push_back(state);
             const double dy = detLy ? detLy->value(q) : std::nan("");
             out["det_Ly"].push_back(jsonNumber(dy));
@@ -192,8 +192,7 @@ namespace singularis::apps
             if (k > 0 && dy * previousDet < 0.0)
                 ++signChanges;
             previousDet = dy;
-            c.function(x, F);
-            residual = std::max(residual, F.lpNorm<Eigen::Infinity>());
+            residual = std::max(residual, c.residual(x));
             if (k > 0)
                 length += (x - report.states[k - 1]).norm();
         }
@@ -211,10 +210,11 @@ namespace singularis::apps
                         const std::vector<ProjectedBox> &singularityBoxes)
     {
         const mechanisms::Formulation &f = *problem.file.formulation;
-        const int nq = context.constraint->configurationDimension();
+        const state_spaces::MechanismConstraint &c = *context.constraint;
         const std::vector<int> plot = plotCoordinates(problem);
         auto project = [&](const Eigen::VectorXd &x) {
-            return Eigen::Vector2d(f.coordinateValue(plot[0], x.head(nq)), f.coordinateValue(plot[1], x.head(nq)));
+            const Eigen::VectorXd q = c.configuration(x);
+            return Eigen::Vector2d(f.coordinateValue(plot[0], q), f.coordinateValue(plot[1], q));
         };
         PlanPlot picture;
         std::ostringstream title;

@@ -135,6 +135,8 @@ namespace singularis::benchmarking
                 run["dense length REAL"] = real(dense.length);
                 run["min_abs_det_Ly REAL"] = real(check.minAbsDetLy);
                 run["residual_max REAL"] = real(check.residualMax);
+                for (Eigen::VectorXd &x : dense.states)
+                    x = context.constraint->expandedState(x);
                 result.paths.push_back(std::move(dense));
             }
             run["path_verified BOOLEAN"] = check.verified ? "1" : "0";

@@ -25,13 +25,11 @@ namespace singularis::benchmarking
         if (states.empty())
             return check;
         bool ok = (states.front() - context.start).norm() <= 1e-6 && (states.back() - context.goal).norm() <= goalTolerance;
-        Eigen::VectorXd F(c.getCoDimension());
         for (std::size_t k = 0; k < states.size(); ++k)
         {
             const Eigen::VectorXd &x = states[k];
-            const Eigen::VectorXd q = x.head(nq);
-            c.function(x, F);
-            const double residual = F.lpNorm<Eigen::Infinity>();
+            const Eigen::VectorXd q = c.configuration(x);
+            const double residual = c.residual(x);
             check.residualMax = std::max(check.residualMax, std::isfinite(residual) ? residual : INFINITY);
             ok = ok && residual <= residualTolerance;
             for (int v = 0; v < nq; ++v)

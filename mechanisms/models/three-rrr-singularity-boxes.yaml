@@ -13,7 +13,9 @@ description: >
       --out three-rrr-plan-forward.boxes.json
   (complete: 2209 boxes, 13727 processed, 675 s; too long to repeat on demand). The boxes
   enclose every forward singularity of the slice, so a path whose states all lie outside them,
-  finely enough, keeps the sign of det L_y.
+  finely enough, keeps the sign of det L_y. 'delta: 0.01' makes the constrained space check
+  motions that finely (OMPL validates states along each motion, not the motion itself: at the
+  default 0.05 a motion can cut a corner of a box between two checked states).
 constants: {side: 2.35, prox: 1.0, dist: 1.35, plat: 1.2}
 kind: planar
 links: [L1, L2, L3, L4, L5, L6, L7, L8]
@@ -39,4 +41,5 @@ planning:
   fixed: {out.theta: 0}
   avoid: none
   planner: RRTConnect
+  delta: 0.01
   plot: [out.x, out.y]

@@ -67,17 +67,19 @@ namespace singularis::planners
         PlanningContext c;
         if (problem.avoid)
             c.constraint = std::make_shared<state_spaces::SingularityFreeConstraint>(problem.file.formulation, problem.bMax,
-                                                                                     *problem.avoid, fixedEquations(problem));
+                                                                                     *problem.avoid, fixedEquations(problem),
+                                                                                     problem.simplifyEquations);
         else
             c.constraint = std::make_shared<state_spaces::CSpaceConstraint>(
                 problem.file.formulation, fixedEquations(problem),
-                problem.file.formulation->hasInputs() ? state_spaces::Avoid::Forward : state_spaces::Avoid::Inverse);
+                problem.file.formulation->hasInputs() ? state_spaces::Avoid::Forward : state_spaces::Avoid::Inverse,
+                problem.simplifyEquations);
         c.start = c.constraint->lift(problem.startConfiguration);
         c.goal = c.constraint->lift(problem.goalConfiguration);
         c.constraint->project(c.start);
         c.constraint->project(c.goal);
         if (problem.avoid)
-            c.branch = c.constraint->determinant(c.start.head(c.constraint->configurationDimension())) > 0.0 ? 1 : -1;
+            c.branch = c.constraint->determinant(c.constraint->configuration(c.start)) > 0.0 ? 1 : -1;
 
         c.setup = makeConstrainedSetup(c.constraint->createAmbientSpace(), c.constraint, type, problem, problem.delta,
                                        c.start, c.goal);
@@ -101,7 +103,11 @@ namespace singularis::planners
                     std::dynamic_pointer_cast<const mechanisms::JointFormulation>(problem.file.formulation),
                     mechanisms::loadGeometry(problem.file));
                 atlas->setTransitionCost(
-                    clearancePenaltyCost(std::move(model), context.constraint->configurationDimension(), *problem.clearancePenalty));
+                    clearancePenaltyCost(std::move(model),
+                                         [c = context.constraint](const Eigen::Ref<const Eigen::VectorXd> &x) {
+                                             return c->configuration(x);
+                                         },
+                                         *problem.clearancePenalty));
                 atlas->setHeuristic([](const Eigen::VectorXd &x, const Eigen::VectorXd &goal) { return (goal - x).norm(); });
             }
         }

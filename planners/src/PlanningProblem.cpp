@@ -78,7 +78,8 @@ namespace singularis::planners
         in.map(planning, "'planning'");
         in.checkKeys(planning,
                      {"start", "goal", "start_seed", "goal_seed", "fixed", "avoid", "b_max", "planner", "time_limit", "r",
-                      "epsilon", "alpha", "delta", "max_charts", "full_atlas", "collision_penalty", "space", "parameters", "plot"},
+                      "epsilon", "alpha", "delta", "max_charts", "full_atlas", "collision_penalty", "space", "parameters", "plot",
+                      "simplify_equations"},
                      "'planning'");
 
         const YAML::Node startNode = in.require(planning, "start", "'planning'");
@@ -117,6 +118,8 @@ namespace singularis::planners
             in.fail(planning["b_max"], "'b_max' needs avoidance ('avoid: none' plans on C)");
 
         readPlannerSettings(in, planning, p);
+        if (const YAML::Node n = planning["simplify_equations"])
+            p.simplifyEquations = in.boolean(n, "'simplify_equations'");
         if (const YAML::Node n = planning["collision_penalty"])
         {
             in.map(n, "'collision_penalty' ({weight: w, clearance: d0})");

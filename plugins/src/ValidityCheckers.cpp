@@ -25,7 +25,8 @@ namespace singularis::plugins
             if (!joint || geometry.empty())
                 in.fail(r.entry, "'fcl' needs link 'geometry' or 'world: obstacles' in a joint-form mechanism");
             return std::make_shared<state_spaces::FclValidityChecker>(
-                r.si, std::make_shared<state_spaces::CollisionModel>(joint, geometry), r.constraint->configurationDimension());
+                r.si, std::make_shared<state_spaces::CollisionModel>(joint, geometry),
+                [c = r.constraint](const Eigen::Ref<const Eigen::VectorXd> &x) { return c->configuration(x); });
         }
 
         /** The box set of a `singularity_boxes` / `workspace_boxes` entry: {file: boxes.json} or
@@ -112,8 +113,9 @@ namespace singularis::plugins
                     OMPL_WARN("%s: the box set is incomplete (a limit stopped its computation); the part of the set it "
                               "misses is not %s", name.c_str(), mode == state_spaces::BoxSetValidityChecker::Mode::Avoid
                                                                     ? "avoided" : "allowed");
-                return std::make_shared<state_spaces::BoxSetValidityChecker>(r.si, boxes, r.constraint->configurationDimension(),
-                                                                             margin, mode);
+                return std::make_shared<state_spaces::BoxSetValidityChecker>(
+                    r.si, boxes, r.constraint->configurationDimension(), margin, mode,
+                    [c = r.constraint](const Eigen::Ref<const Eigen::VectorXd> &x) { return c->configuration(x); });
             };
         }
     }

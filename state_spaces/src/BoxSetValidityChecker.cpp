@@ -35,8 +35,13 @@ namespace singularis::state_spaces
     };
 
     BoxSetValidityChecker::BoxSetValidityChecker(const ompl::base::SpaceInformationPtr &si, const solver::BoxSet &boxes,
-                                                 int configurationDimension, double margin, Mode mode)
-      : ConfigurationValidityChecker(si), dimension_(configurationDimension), mode_(mode), index_(std::make_unique<Index>())
+                                                 int configurationDimension, double margin, Mode mode,
+                                                 ConfigurationMap configuration)
+      : ConfigurationValidityChecker(si)
+      , dimension_(configurationDimension)
+      , mode_(mode)
+      , configuration_(std::move(configuration))
+      , index_(std::make_unique<Index>())
     {
         if (!(margin >= 0.0))
             throw std::invalid_argument("the margin of a box set must be non-negative");
@@ -105,6 +110,6 @@ namespace singularis::state_spaces
 
     bool BoxSetValidityChecker::isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
-        return contains(x.head(dimension_)) == (mode_ == Mode::Require);
+        return contains(configuration_ ? configuration_(x) : Eigen::VectorXd(x.head(dimension_))) == (mode_ == Mode::Require);
     }
 }

@@ -3,24 +3,25 @@
 namespace singularis::state_spaces
 {
     CSpaceConstraint::CSpaceConstraint(std::shared_ptr<const mechanisms::Formulation> formulation,
-                                       const std::vector<solver::Expression> &extraEquations, Avoid watched)
-      : MechanismConstraint(std::move(formulation), extraEquations, watched, {}, 0, false)
+                                       const std::vector<solver::Expression> &extraEquations, Avoid watched,
+                                       bool simplify)
+      : MechanismConstraint(std::move(formulation), extraEquations, watched, {}, 0, false, simplify)
     {
     }
 
     void CSpaceConstraint::function(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> out) const
     {
-        configurationFunction(x.data(), out);
+        configurationFunction(expand(x), out);
     }
 
     void CSpaceConstraint::jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const
     {
         out.setZero();
-        configurationJacobian(x.data(), out);
+        configurationJacobian(expand(x), out);
     }
 
     Eigen::VectorXd CSpaceConstraint::lift(const Eigen::Ref<const Eigen::VectorXd> &q) const
     {
-        return q.head(configurationDimension());
+        return coordinates(q);
     }
 }

@@ -14,7 +14,7 @@ namespace singularis::state_spaces
             return false;
         if (branch_ == 0)
             return true;
-        const double det = constraint_->determinant(x.head(constraint_->configurationDimension()));
+        const double det = constraint_->determinant(constraint_->configuration(x));
         return branch_ > 0 ? det > 0.0 : det < 0.0;
     }
 }

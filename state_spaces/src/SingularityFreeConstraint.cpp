@@ -17,40 +17,42 @@ namespace singularis::state_spaces
 
     SingularityFreeConstraint::SingularityFreeConstraint(std::shared_ptr<const mechanisms::Formulation> formulation,
                                                          double bMax, Avoid avoid,
-                                                         const std::vector<solver::Expression> &extraEquations)
-      : MechanismConstraint(std::move(formulation), extraEquations, avoid, {{-checkedBMax(bMax), bMax}}, 1, true)
+                                                         const std::vector<solver::Expression> &extraEquations,
+                                                         bool simplify)
+      : MechanismConstraint(std::move(formulation), extraEquations, avoid, {{-checkedBMax(bMax), bMax}}, 1, true,
+                            simplify)
       , bMax_(bMax)
-      , gradient_(configurationDimension())
+      , gradient_(coordinateDimension())
     {
     }
 
     void SingularityFreeConstraint::function(const Eigen::Ref<const Eigen::VectorXd> &x,
                                              Eigen::Ref<Eigen::VectorXd> out) const
     {
-        const int nq = configurationDimension();
-        configurationFunction(x.data(), out);
+        const Eigen::VectorXd &q = expand(x);
+        configurationFunction(q, out);
         // Eq. (5.2): det(L_y(q))·b − 1.
-        out[configurationEquations()] = determinant(x.head(nq)) * x[nq] - 1.0;
+        out[coordinateEquations()] = determinant(q) * x[bIndex()] - 1.0;
     }
 
     void SingularityFreeConstraint::jacobian(const Eigen::Ref<const Eigen::VectorXd> &x,
                                              Eigen::Ref<Eigen::MatrixXd> out) const
     {
-        const int nq = configurationDimension();
-        const int row = configurationEquations();
+        const int nc = coordinateDimension();
+        const Eigen::VectorXd &q = expand(x);
         out.setZero();
-        configurationJacobian(x.data(), out);
-        const double det = determinantAndGradient(x.head(nq), gradient_);
-        out.row(row).head(nq) = x[nq] * gradient_.transpose();
-        out(row, nq) = det;
+        configurationJacobian(q, out);
+        const double det = determinantAndGradient(q, gradient_);
+        out.row(coordinateEquations()).head(nc) = x[nc] * gradient_.transpose();
+        out(coordinateEquations(), nc) = det;
     }
 
     Eigen::VectorXd SingularityFreeConstraint::lift(const Eigen::Ref<const Eigen::VectorXd> &q) const
     {
-        const int nq = configurationDimension();
-        Eigen::VectorXd x(nq + 1);
-        x.head(nq) = q.head(nq);
-        x[nq] = 1.0 / determinant(q);
+        const int nc = coordinateDimension();
+        Eigen::VectorXd x(nc + 1);
+        x.head(nc) = coordinates(q);
+        x[nc] = 1.0 / determinant(q);
         return x;
     }
 }

@@ -151,6 +151,8 @@ TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
         {"bad_number", "epsilon: 0.25", "epsilon: -1", ":22:12: expected 'epsilon' as a positive number"},
         {"unknown_coordinate", "goal: {q2: 4.325", "goal: {q9: 4.325", ":18:10: 'goal' names 'q9'"},
         {"unknown_parameter", "  plot:", "  parameters: {range: 2}\n  plot:", ":23:23: planner AtlasAStar has no parameter 'range'"},
+        {"bad_simplify", "  r: 0.25\n", "  r: 0.25\n  simplify_equations: maybe\n",
+         ":22:23: expected 'simplify_equations' as true or false"},
     };
     for (const Case &c : cases)
     {

@@ -162,7 +162,9 @@ TEST_F(AtlasAStar, ThreeRRRConstantOrientationQueryIsSolvedAtThetaZero)  // Sect
     const auto states = test::pathStates(context.setup->getSolutionPath());
     expectSingularityFree(problem, context, states);
     for (const auto &x : states)
-        EXPECT_NEAR(rrr.file.formulation->coordinateValue(rrr.file.formulation->coordinateIndex("out.theta"), x), 0.0, 1e-9);
+        EXPECT_NEAR(rrr.file.formulation->coordinateValue(rrr.file.formulation->coordinateIndex("out.theta"),
+                                                          context.constraint->configuration(x)),
+                    0.0, 1e-9);
 }
 
 TEST_F(AtlasAStar, ThreeRRRRotatesThePlatformAndChangesTheWorkingModeOfTwoLegs)  // Sect. 5.4, Example 2, Fig. 5.13
@@ -175,7 +177,8 @@ TEST_F(AtlasAStar, ThreeRRRRotatesThePlatformAndChangesTheWorkingModeOfTwoLegs) 
     const auto states = test::pathStates(context.setup->getSolutionPath());
     expectSingularityFree(problem, context, states);
     // The legs whose working mode differs between start and goal, and the modes met on the way.
-    const auto first = rrr.mode(states.front()), last = rrr.mode(states.back());
+    const auto &c = *context.constraint;
+    const auto first = rrr.mode(c.configuration(states.front())), last = rrr.mode(c.configuration(states.back()));
     int changed = 0;
     for (int i = 0; i < 3; ++i)
         changed += first[i] != last[i];
@@ -183,7 +186,7 @@ TEST_F(AtlasAStar, ThreeRRRRotatesThePlatformAndChangesTheWorkingModeOfTwoLegs) 
     const int theta = rrr.file.formulation->coordinateIndex("out.theta");
     double turned = 0.0;
     for (const auto &x : states)
-        turned = std::max(turned, std::abs(rrr.file.formulation->coordinateValue(theta, x)));
+        turned = std::max(turned, std::abs(rrr.file.formulation->coordinateValue(theta, c.configuration(x))));
     EXPECT_GE(turned, 0.6 - 1e-9);
 }
 
@@ -191,8 +194,8 @@ TEST_F(AtlasAStar, ThreeRRRQueryAcrossTheSingularityLocusHasNoPath)  // Algorith
 {
     planners::PlanningProblem problem;
     auto [context, planner] = bundledProblem<planners::AtlasAStar>("three-rrr-disconnected", problem);
-    const int nq = context.constraint->configurationDimension();
-    EXPECT_LT(context.constraint->determinant(context.start.head(nq)) * context.constraint->determinant(context.goal.head(nq)), 0.0);
+    const auto &c = *context.constraint;
+    EXPECT_LT(c.determinant(c.configuration(context.start)) * c.determinant(c.configuration(context.goal)), 0.0);
     const auto status = context.setup->solve(30.0);
     EXPECT_EQ(status, ompl::base::PlannerStatus::ABORT);
     EXPECT_TRUE(planner->noPathProved());
@@ -263,7 +266,7 @@ TEST_F(AtlasAStar, UsesThePluggableTransitionCostAndHeuristic)  // (5.14)–(5.1
     auto [context, planner] = bundledProblem<planners::AtlasAStar>("sinusoid-plan", problem);
     // Distances in q only (b left out), as ch. 6 will use its own geodesics.
     int costCalls = 0, heuristicCalls = 0;
-    const int nq = context.constraint->configurationDimension();
+    const int nq = context.constraint->coordinateDimension();
     planner->setTransitionCost([&](const Eigen::VectorXd &a, const Eigen::VectorXd &b) {
         ++costCalls;
         return (a.head(nq) - b.head(nq)).norm();

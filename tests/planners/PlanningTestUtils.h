@@ -14,6 +14,25 @@
 
 namespace singularis::test
 {
+    /** Central differences of F, the independent reference for an analytic Jacobian. */
+    inline Eigen::MatrixXd numericalJacobian(const ompl::base::Constraint &c, const Eigen::VectorXd &x)
+    {
+        const int n = static_cast<int>(c.getAmbientDimension()), k = static_cast<int>(c.getCoDimension());
+        Eigen::MatrixXd J(k, n);
+        Eigen::VectorXd fp(k), fm(k);
+        for (int i = 0; i < n; ++i)
+        {
+            const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
+            Eigen::VectorXd xp = x, xm = x;
+            xp[i] += h;
+            xm[i] -= h;
+            c.function(xp, fp);
+            c.function(xm, fm);
+            J.col(i) = (fp - fm) / (2.0 * h);
+        }
+        return J;
+    }
+
     /** A configuration completed by Newton from the file seed; fails the test if it does not converge. */
     inline Eigen::VectorXd configuration(const mechanisms::MechanismFile &file, const std::map<std::string, double> &fixed,
                                          const std::map<std::string, double> &seed = {})
@@ -62,25 +81,24 @@ namespace singularis::test
         double maxStep = 0.0;         ///< largest distance between consecutive states
     };
 
-    /** Re-checks a path against `constraint` (F, det computed from q), and interpolates `dense`
-        points between consecutive states, each projected onto C by Newton on Φ and the extra
-        equations (an independent CSpaceConstraint), checking the sign of det there too. */
+    /** Re-checks a path against `constraint` (all its equations, det computed from the
+        configuration q of each state), and interpolates `dense` points between the
+        configurations of consecutive states, each projected onto C by Newton on Φ and the extra
+        equations (an independent CSpaceConstraint over q itself), checking the sign of det there
+        too. */
     inline PathCheck checkPath(const state_spaces::MechanismConstraint &constraint,
                                const std::vector<solver::Expression> &extra, const std::vector<Eigen::VectorXd> &states,
                                int dense = 10)
     {
         PathCheck r;
-        const int nq = constraint.configurationDimension();
-        const state_spaces::CSpaceConstraint cspace(constraint.formulationPtr(), extra, constraint.watched());
-        Eigen::VectorXd F(constraint.getCoDimension());
-        const double sign = constraint.determinant(states.front().head(nq)) > 0 ? 1.0 : -1.0;
+        const state_spaces::CSpaceConstraint cspace(constraint.formulationPtr(), extra, constraint.watched(), false);
+        const double sign = constraint.determinant(constraint.configuration(states.front())) > 0 ? 1.0 : -1.0;
         double previous = sign;
         for (std::size_t k = 0; k < states.size(); ++k)
         {
             const Eigen::VectorXd &x = states[k];
-            constraint.function(x, F);
-            r.maxResidual = std::max(r.maxResidual, F.lpNorm<Eigen::Infinity>());
-            const double det = constraint.determinant(x.head(nq));
+            r.maxResidual = std::max(r.maxResidual, constraint.residual(x));
+            const double det = constraint.determinant(constraint.configuration(x));
             r.minAbsDet = std::min(r.minAbsDet, std::abs(det));
             r.offBranch += det * sign > 0 ? 0 : 1;
             r.signChanges += det * previous < 0 ? 1 : 0;
@@ -91,7 +109,7 @@ namespace singularis::test
             for (int i = 1; i < dense; ++i)
             {
                 const double t = static_cast<double>(i) / dense;
-                Eigen::VectorXd q = (1 - t) * states[k - 1].head(nq) + t * x.head(nq);
+                Eigen::VectorXd q = constraint.configuration((1 - t) * states[k - 1] + t * x);
                 if (!cspace.project(q) || cspace.determinant(q) * sign <= 0)
                     ++r.denseOffBranch;
             }

@@ -14,25 +14,6 @@ using state_spaces::Avoid;
 
 namespace
 {
-    /** Central differences of F, the independent reference for the analytic Jacobian. */
-    Eigen::MatrixXd numericalJacobian(const ompl::base::Constraint &c, const Eigen::VectorXd &x)
-    {
-        const int n = static_cast<int>(c.getAmbientDimension()), k = static_cast<int>(c.getCoDimension());
-        Eigen::MatrixXd J(k, n);
-        Eigen::VectorXd fp(k), fm(k);
-        for (int i = 0; i < n; ++i)
-        {
-            const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
-            Eigen::VectorXd xp = x, xm = x;
-            xp[i] += h;
-            xm[i] -= h;
-            c.function(xp, fp);
-            c.function(xm, fm);
-            J.col(i) = (fp - fm) / (2.0 * h);
-        }
-        return J;
-    }
-
     /** Max relative deviation of the analytic Jacobian from central differences at points near C
         (a configuration perturbed by up to 0.05, b drawn in [-b_max, b_max]). */
     double jacobianError(const state_spaces::MechanismConstraint &c, const Eigen::VectorXd &q, double bMax, unsigned seed)
@@ -44,13 +25,14 @@ namespace
         for (int trial = 0; trial < 5; ++trial)
         {
             Eigen::VectorXd x(n);
-            for (int i = 0; i < c.configurationDimension(); ++i)
-                x[i] = q[i] + 0.05 * u(rng);
-            for (int i = c.configurationDimension(); i < n; ++i)
+            x.head(c.coordinateDimension()) = c.lift(q).head(c.coordinateDimension());
+            for (int i = 0; i < c.coordinateDimension(); ++i)
+                x[i] += 0.05 * u(rng);
+            for (int i = c.coordinateDimension(); i < n; ++i)
                 x[i] = bMax * u(rng);
             Eigen::MatrixXd J(k, n);
             c.jacobian(x, J);
-            const Eigen::MatrixXd N = numericalJacobian(c, x);
+            const Eigen::MatrixXd N = test::numericalJacobian(c, x);
             worst = std::max(worst, (J - N).lpNorm<Eigen::Infinity>() / std::max(1.0, N.lpNorm<Eigen::Infinity>()));
         }
         return worst;
@@ -100,7 +82,7 @@ TEST(VelocityDeterminant, EliminatingConstantRowsKeepsDetAndGradient)  // the Cu
                                              "/../../benchmarks/planning/three-rpr-cuik.yaml");
     const Eigen::VectorXd q = test::configuration(rpr, {{"L2", 15.38}, {"L3", 12.0}});
     const state_spaces::SingularityFreeConstraint c(rpr.formulation, 3.125e-6);
-    const state_spaces::CSpaceConstraint cspace(rpr.formulation);
+    const state_spaces::CSpaceConstraint cspace(rpr.formulation, {}, state_spaces::Avoid::Forward, false);
     // Independent reference: det of the y columns (all but the inputs L2, L3) of the analytic Φ_q.
     Eigen::MatrixXd phiQ(cspace.getCoDimension(), cspace.getAmbientDimension());
     cspace.jacobian(q, phiQ);
@@ -137,7 +119,7 @@ TEST(SingularityFreeConstraint, LiftAndProjectionLieOnTheManifold)
             y[i] += noise(rng);
         ASSERT_TRUE(c->project(y));
         EXPECT_TRUE(c->isSatisfied(y));
-        EXPECT_GT(c->determinant(y.head(c->configurationDimension())) * c->determinant(q), 0.0);
+        EXPECT_GT(c->determinant(c->configuration(y)) * c->determinant(q), 0.0);
     }
 }
 

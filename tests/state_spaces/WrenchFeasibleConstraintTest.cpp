@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "../planners/PlanningTestUtils.h"
 #include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/WrenchFeasibility.h"
 #include "singularis/solver/Expression.h"
@@ -54,19 +55,9 @@ namespace
     double jacobianError(const WrenchFeasibleConstraint &c, const Eigen::VectorXd &x)
     {
         const int n = static_cast<int>(c.getAmbientDimension()), m = static_cast<int>(c.getCoDimension());
-        Eigen::MatrixXd J(m, n), fd(m, n);
+        Eigen::MatrixXd J(m, n);
         c.jacobian(x, J);
-        Eigen::VectorXd fp(m), fm(m);
-        for (int k = 0; k < n; ++k)
-        {
-            const double h = 1e-6 * std::max(1.0, std::abs(x[k]));
-            Eigen::VectorXd xp = x, xm = x;
-            xp[k] += h;
-            xm[k] -= h;
-            c.function(xp, fp);
-            c.function(xm, fm);
-            fd.col(k) = (fp - fm) / (2 * h);
-        }
+        const Eigen::MatrixXd fd = test::numericalJacobian(c, x);
         double worst = 0.0;
         for (int k = 0; k < n; ++k)
         {

@@ -29,12 +29,11 @@ namespace
                                          double step)
     {
         const state_spaces::CSpaceConstraint cspace(problem.file.formulation, planners::fixedEquations(problem),
-                                                    state_spaces::Avoid::Forward);
-        const int nq = cspace.configurationDimension();
+                                                    state_spaces::Avoid::Forward, false);
         std::vector<Eigen::VectorXd> dense;
         for (std::size_t k = 0; k + 1 < states.size(); ++k)
         {
-            const Eigen::VectorXd a = states[k].head(nq), b = states[k + 1].head(nq);
+            const Eigen::VectorXd &a = states[k], &b = states[k + 1];
             const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
             for (int i = 0; i < n; ++i)
             {
@@ -43,7 +42,7 @@ namespace
                 dense.push_back(q);
             }
         }
-        dense.push_back(states.back().head(nq));
+        dense.push_back(states.back());
         return dense;
     }
 
@@ -64,7 +63,8 @@ namespace
         return colliding;
     }
 
-    /** Plans three-rrr-obstacle.yaml with a registered planner and its `validity: [fcl]`. */
+    /** Plans three-rrr-obstacle.yaml with a registered planner and its `validity: [fcl]`; the
+        configurations of the path's states. */
     std::vector<Eigen::VectorXd> plan(const planners::PlanningProblem &problem, const std::string &plannerName)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -81,7 +81,7 @@ namespace
             path.interpolate();
         std::vector<Eigen::VectorXd> states;
         for (const ompl::base::State *s : path.getStates())
-            states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+            states.push_back(context.constraint->configuration(*s->as<ompl::base::ConstrainedStateSpace::StateType>()));
         return states;
     }
 
@@ -100,9 +100,8 @@ namespace
         const planners::PlanningProblem problem = planners::loadPlanningProblem(test::modelPath("three-rrr-obstacle"));
         const std::vector<Eigen::VectorXd> states = plan(problem, plannerName);
         ASSERT_GE(states.size(), 2u);
-        const int nq = static_cast<int>(problem.startConfiguration.size());
-        EXPECT_LT((states.front().head(nq) - problem.startConfiguration).norm(), 1e-6);
-        EXPECT_LT((states.back().head(nq) - problem.goalConfiguration).norm(), 1e-6);
+        EXPECT_LT((states.front() - problem.startConfiguration).norm(), 1e-6);
+        EXPECT_LT((states.back() - problem.goalConfiguration).norm(), 1e-6);
         const std::vector<Eigen::VectorXd> dense = densify(problem, states, 0.005);
         EXPECT_GT(dense.size(), 100u);
         EXPECT_EQ(collidingStates(problem, dense), 0);
@@ -151,5 +150,5 @@ TEST(ObstaclePlanning, AClearancePenaltyKeepsTheAtlasPathFartherFromCollisions)
     RecordProperty("clearance_plain", std::to_string(before));
     RecordProperty("clearance_penalised", std::to_string(after));
     std::cout << "smallest clearance: " << before << " without the penalty, " << after << " with it\n";
-    EXPECT_GT(after, before + 0.02);
+    EXPECT_GT(after, 1.25 * before);
 }

@@ -47,7 +47,7 @@ namespace
         ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
         path.interpolate();
         const state_spaces::CSpaceConstraint cspace(problem.file.formulation, planners::fixedEquations(problem),
-                                                    state_spaces::Avoid::Forward);
+                                                    state_spaces::Avoid::Forward, false);
         const int nq = cspace.configurationDimension();
         auto insideSomeBox = [&](const Eigen::VectorXd &q) {
             for (const solver::SolutionBox &b : boxes.boxes)
@@ -63,8 +63,10 @@ namespace
         const double sign = cspace.determinant(problem.startConfiguration) > 0 ? 1.0 : -1.0;
         for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k)
         {
-            const Eigen::VectorXd a = path.getState(k)->as<ompl::base::ConstrainedStateSpace::StateType>()->head(nq);
-            const Eigen::VectorXd b = path.getState(k + 1)->as<ompl::base::ConstrainedStateSpace::StateType>()->head(nq);
+            const Eigen::VectorXd a =
+                context.constraint->configuration(*path.getState(k)->as<ompl::base::ConstrainedStateSpace::StateType>());
+            const Eigen::VectorXd b =
+                context.constraint->configuration(*path.getState(k + 1)->as<ompl::base::ConstrainedStateSpace::StateType>());
             const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.005)));
             for (int i = 0; i <= n; ++i)
             {

@@ -32,7 +32,7 @@ namespace singularis::benchmarking
         std::string planner;  ///< as in the log
         unsigned run = 0;     ///< 0-based
         double length = 0.0;
-        std::vector<Eigen::VectorXd> states;
+        std::vector<Eigen::VectorXd> states;  ///< (q, b): MechanismConstraint::expandedState
     };
 
     /** What ompl::tools::Benchmark recorded, and the solution paths. */

@@ -4,6 +4,7 @@
 
 #include "singularis/planners/AtlasPlanner.h"
 #include "singularis/state_spaces/CollisionModel.h"
+#include "singularis/state_spaces/ConfigurationValidityChecker.h"
 
 namespace singularis::planners
 {
@@ -17,8 +18,8 @@ namespace singularis::planners
 
     /** C_ST(x_j, x_k) = ‖x_k − x_j‖ · (1 + w · max(0, 1 − d(q_k)/d_0)²): the Euclidean cost (5.15)
         raised near obstacles, d the smallest signed distance between checked bodies at
-        q_k = x_k.head(n_q) (CollisionModel::minDistance). Never below (5.15), so the Euclidean
+        the configuration q_k of x_k (CollisionModel::minDistance). Never below (5.15), so the Euclidean
         heuristic (5.16) stays optimistic. Not thread-safe: the model moves its objects. */
     TransitionCost clearancePenaltyCost(std::shared_ptr<const state_spaces::CollisionModel> model,
-                                        int configurationDimension, const ClearancePenalty &penalty);
+                                        state_spaces::ConfigurationMap configuration, const ClearancePenalty &penalty);
 }

@@ -44,6 +44,7 @@ namespace singularis::planners
         double bMax = 0.0;                        ///< |b| ≤ b_max (Sect. 5.2)
         std::optional<ClearancePenalty> clearancePenalty;  ///< `collision_penalty`: atlas planners' cost
         std::vector<std::string> plot;            ///< two named coordinates for the SVG
+        bool simplifyEquations = true;            ///< `simplify_equations`: ambient coordinates after AffineElimination
         Eigen::VectorXd startConfiguration;       ///< q_s on C, satisfying `fixed`
         Eigen::VectorXd goalConfiguration;
     };

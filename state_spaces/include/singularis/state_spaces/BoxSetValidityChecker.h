@@ -9,7 +9,8 @@
 
 namespace singularis::state_spaces
 {
-    /** Validity from a box approximation of a set over the configuration q = x.head(n_q):
+    /** Validity from a box approximation of a set over the configuration q of x (`configuration`,
+        or q = x.head(n_q) without it):
         `Avoid` (a singularity set, Sect. 3.3) makes a state invalid inside any box inflated by a
         margin; `Require` (a workspace or C-space set) makes it invalid outside all of them.
 
@@ -30,7 +31,8 @@ namespace singularis::state_spaces
         /** Throws std::invalid_argument when a box has fewer than n_q intervals or the margin is
             negative. */
         BoxSetValidityChecker(const ompl::base::SpaceInformationPtr &si, const solver::BoxSet &boxes,
-                              int configurationDimension, double margin, Mode mode);
+                              int configurationDimension, double margin, Mode mode,
+                              ConfigurationMap configuration = {});
         ~BoxSetValidityChecker() override;
 
         using ConfigurationValidityChecker::isValid;
@@ -48,6 +50,7 @@ namespace singularis::state_spaces
         struct Index;
         int dimension_;
         Mode mode_;
+        ConfigurationMap configuration_;
         std::vector<Eigen::VectorXd> lo_, hi_;  ///< inflated boxes over q
         std::vector<int> indexed_;              ///< the configuration variables of the R-tree
         std::unique_ptr<Index> index_;

@@ -1,11 +1,16 @@
 #pragma once
 
+#include <functional>
+
 #include <Eigen/Core>
 #include <ompl/base/StateValidityChecker.h>
 
 namespace singularis::state_spaces
 {
-    /** A state validity checker on the ambient points x of a MechanismConstraint (q first), so that
+    /** x ↦ q: the configuration of an ambient point (MechanismConstraint::configuration). */
+    using ConfigurationMap = std::function<Eigen::VectorXd(const Eigen::Ref<const Eigen::VectorXd> &)>;
+
+    /** A state validity checker on the ambient points x of a MechanismConstraint, so that
         the same check serves OMPL's constrained state spaces (isValid) and callers holding a bare
         configuration (the `validity` command, tests, composites). */
     class ConfigurationValidityChecker : public ompl::base::StateValidityChecker

@@ -8,13 +8,13 @@
 namespace singularis::state_spaces
 {
     /** Collision-free states (FCL): valid when no checked pair of bodies of the CollisionModel
-        intersects at q = x.head(n_q); the clearance is the smallest signed distance. One model
+        intersects at the configuration q of x; the clearance is the smallest signed distance. One model
         per checker: not thread-safe. */
     class FclValidityChecker final : public ConfigurationValidityChecker
     {
     public:
         FclValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const CollisionModel> model,
-                           int configurationDimension);
+                           ConfigurationMap configuration);
 
         using ConfigurationValidityChecker::isValid;
         bool isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const override;
@@ -27,6 +27,6 @@ namespace singularis::state_spaces
 
     private:
         std::shared_ptr<const CollisionModel> model_;
-        int configurationDimension_;
+        ConfigurationMap configuration_;
     };
 }

@@ -6,7 +6,8 @@ namespace singularis::state_spaces
 {
     /** The singularity-free manifold M of Sect. 5.2 as an OMPL constraint.
 
-        x = (q, b) and F(x) = [Φ(q); det(L_y(q))·b − 1] (5.2)–(5.4), so that on M b = 1/det(L_y)
+        x = (q, b) and F(x) = [Φ(q); det(L_y(q))·b − 1] (5.2)–(5.4) (x holds the coordinates of
+        q, MechanismConstraint), so that on M b = 1/det(L_y)
         (5.5) and paths on M never meet a forward singularity; with Avoid::Inverse the last row is
         det(L_z)·b − 1, with Avoid::Both det(L_y)·det(L_z)·b − 1. F_x has full rank on M, which is
         therefore a smooth manifold (Sect. 5.2). The Jacobian is analytic: Φ_q from the symbolic
@@ -24,12 +25,12 @@ namespace singularis::state_spaces
 
         SingularityFreeConstraint(std::shared_ptr<const mechanisms::Formulation> formulation, double bMax,
                                   Avoid avoid = Avoid::Forward,
-                                  const std::vector<solver::Expression> &extraEquations = {});
+                                  const std::vector<solver::Expression> &extraEquations = {}, bool simplify = true);
 
         void function(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> out) const override;
         void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const override;
 
-        /** (q, 1/det) (5.5). */
+        /** (coordinates of q, 1/det) (5.5). */
         Eigen::VectorXd lift(const Eigen::Ref<const Eigen::VectorXd> &q) const override;
 
         double bMax() const
@@ -39,7 +40,7 @@ namespace singularis::state_spaces
         /** Index of b in x. */
         int bIndex() const
         {
-            return configurationDimension();
+            return coordinateDimension();
         }
 
     private:
