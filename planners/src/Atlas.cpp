@@ -339,17 +339,21 @@ namespace singularis::planners
         const Eigen::VectorXd start = from;
         const Eigen::VectorXd direction = to - from;
         const int pieces = std::max(1, static_cast<int>(std::ceil(direction.norm() / delta)));
-        // Newton starts from the secant through the two previous points (equal steps in t), one
-        // order closer to M than the previous point itself.
-        Eigen::VectorXd previous = start, before = start, near(ambient_);
+        // Newton starts from the parabola through the three previous points (equal steps in t),
+        // two orders closer to M than the previous point itself (the secant on the second step).
+        Eigen::VectorXd previous = start, before = start, earlier = start, near(ambient_);
         for (int k = 1; k <= pieces; ++k)
         {
             const double t0 = static_cast<double>(k - 1) / pieces, t1 = static_cast<double>(k) / pieces;
-            near = previous;
-            if (k > 1)
-                near += previous - before;
+            if (k > 2)
+                near = 3.0 * (previous - before) + earlier;
+            else if (k > 1)
+                near = 2.0 * previous - before;
+            else
+                near = previous;
             if (!refineInterval(owner, start, direction, t0, previous, near, t1, delta, 0, points))
                 return false;
+            earlier.swap(before);
             before.swap(previous);
             previous = points.back();
         }

@@ -11,13 +11,13 @@ namespace singularis::state_spaces
 
     void CSpaceConstraint::function(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> out) const
     {
-        configurationFunction(expand(x), out);
+        configurationFunction(expand(x).data(), out);
     }
 
     void CSpaceConstraint::jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const
     {
         out.setZero();
-        configurationJacobian(expand(x), out);
+        configurationJacobian(expand(x).data(), out);
     }
 
     Eigen::VectorXd CSpaceConstraint::lift(const Eigen::Ref<const Eigen::VectorXd> &q) const

@@ -166,7 +166,8 @@ namespace singularis::state_spaces
         return det;
     }
 
-    double MechanismConstraint::determinantAndGradient(const Eigen::VectorXd &q, Eigen::Ref<Eigen::VectorXd> gradient) const
+    double MechanismConstraint::determinantAndGradient(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                                       Eigen::Ref<Eigen::VectorXd> gradient) const
     {
         double det = 0.0;
         if (forward_ && inverse_)
@@ -179,6 +180,11 @@ namespace singularis::state_spaces
         }
         else
             det = (forward_ ? *forward_ : *inverse_).valueAndGradient(q, fullGradient_);
+        if (coordinateDimension() == variables_)
+        {
+            gradient = fullGradient_;
+            return det;
+        }
         // Chain rule through q = offset + factor·x (AffineElimination).
         gradient.setZero();
         for (int v = 0; v < variables_; ++v)
@@ -223,10 +229,12 @@ namespace singularis::state_spaces
         return state;
     }
 
-    const Eigen::VectorXd &MechanismConstraint::expand(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    Eigen::Map<const Eigen::VectorXd> MechanismConstraint::expand(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
+        if (coordinateDimension() == variables_)  // nothing eliminated: q is the head of x
+            return Eigen::Map<const Eigen::VectorXd>(x.data(), variables_);
         elimination_.expand(x.data(), configuration_.data());
-        return configuration_;
+        return Eigen::Map<const Eigen::VectorXd>(configuration_.data(), variables_);
     }
 
     Eigen::VectorXd MechanismConstraint::coordinates(const Eigen::Ref<const Eigen::VectorXd> &q) const
@@ -255,14 +263,14 @@ namespace singularis::state_spaces
         return space;
     }
 
-    void MechanismConstraint::configurationFunction(const Eigen::VectorXd &q, Eigen::Ref<Eigen::VectorXd> out) const
+    void MechanismConstraint::configurationFunction(const double *q, Eigen::Ref<Eigen::VectorXd> out) const
     {
-        equationTape_.evaluate(q.data(), out.data(), tapeScratch_.data());
+        equationTape_.evaluate(q, out.data(), tapeScratch_.data());
     }
 
-    void MechanismConstraint::configurationJacobian(const Eigen::VectorXd &q, Eigen::Ref<Eigen::MatrixXd> out) const
+    void MechanismConstraint::configurationJacobian(const double *q, Eigen::Ref<Eigen::MatrixXd> out) const
     {
-        jacobianTape_.evaluate(q.data(), jacobianValues_.data(), tapeScratch_.data());
+        jacobianTape_.evaluate(q, jacobianValues_.data(), tapeScratch_.data());
         for (std::size_t i = 0; i < jacobian_.size(); ++i)
             out(jacobian_[i].row, jacobian_[i].column) += jacobian_[i].factor * jacobianValues_[i];
     }

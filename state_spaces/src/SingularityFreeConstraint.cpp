@@ -29,8 +29,8 @@ namespace singularis::state_spaces
     void SingularityFreeConstraint::function(const Eigen::Ref<const Eigen::VectorXd> &x,
                                              Eigen::Ref<Eigen::VectorXd> out) const
     {
-        const Eigen::VectorXd &q = expand(x);
-        configurationFunction(q, out);
+        const auto q = expand(x);
+        configurationFunction(q.data(), out);
         // Eq. (5.2): det(L_y(q))·b − 1.
         out[coordinateEquations()] = determinant(q) * x[bIndex()] - 1.0;
     }
@@ -39,9 +39,9 @@ namespace singularis::state_spaces
                                              Eigen::Ref<Eigen::MatrixXd> out) const
     {
         const int nc = coordinateDimension();
-        const Eigen::VectorXd &q = expand(x);
+        const auto q = expand(x);
         out.setZero();
-        configurationJacobian(q, out);
+        configurationJacobian(q.data(), out);
         const double det = determinantAndGradient(q, gradient_);
         out.row(coordinateEquations()).head(nc) = x[nc] * gradient_.transpose();
         out(coordinateEquations(), nc) = det;

@@ -138,17 +138,19 @@ namespace singularis::state_spaces
                             const std::vector<std::pair<double, double>> &auxiliary, int auxiliaryEquations,
                             bool required, bool simplify);
 
-        /** configuration(x) into scratch memory, valid until the next call. */
-        const Eigen::VectorXd &expand(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+        /** configuration(x) without a copy: x's head when nothing was eliminated, otherwise
+            scratch memory valid until the next call. */
+        Eigen::Map<const Eigen::VectorXd> expand(const Eigen::Ref<const Eigen::VectorXd> &x) const;
         /** The coordinates of q, the head of lift(q). */
         Eigen::VectorXd coordinates(const Eigen::Ref<const Eigen::VectorXd> &q) const;
         /** The kept equations at the configuration q into out[0 .. coordinateEquations()). */
-        void configurationFunction(const Eigen::VectorXd &q, Eigen::Ref<Eigen::VectorXd> out) const;
+        void configurationFunction(const double *q, Eigen::Ref<Eigen::VectorXd> out) const;
         /** Their Jacobian with respect to the coordinates, at the configuration q, into the
             top-left block of `out`, which the caller has zeroed. */
-        void configurationJacobian(const Eigen::VectorXd &q, Eigen::Ref<Eigen::MatrixXd> out) const;
+        void configurationJacobian(const double *q, Eigen::Ref<Eigen::MatrixXd> out) const;
         /** The watched determinant and its gradient with respect to the coordinates. */
-        double determinantAndGradient(const Eigen::VectorXd &q, Eigen::Ref<Eigen::VectorXd> gradient) const;
+        double determinantAndGradient(const Eigen::Ref<const Eigen::VectorXd> &q,
+                                      Eigen::Ref<Eigen::VectorXd> gradient) const;
 
     private:
         struct JacobianEntry
