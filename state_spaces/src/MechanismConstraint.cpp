@@ -201,6 +201,8 @@ namespace singularis::state_spaces
         for (int i = 0; i < static_cast<int>(n_); ++i)
             if (!(x[i] >= bounds_.low[i] && x[i] <= bounds_.high[i]))
                 return false;
+        if (coordinateDimension() == variables_)
+            return true;
         for (int v = 0; v < variables_; ++v)
         {
             const AffineElimination::Substitution &s = elimination_.substitution(v);
