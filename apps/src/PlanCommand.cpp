@@ -201,6 +201,8 @@ namespace singularis::apps
         out["det_Ly_sign_changes"] = signChanges;
         out["charts"] = report.charts;
         out["time_s"] = report.seconds;
+        out["search_time_s"] = report.searchSeconds ? jsonNumber(*report.searchSeconds) : nlohmann::json(nullptr);
+        out["solve_time_s"] = report.solveSeconds ? jsonNumber(*report.solveSeconds) : nlohmann::json(nullptr);
         out["interrupted"] = report.interrupted;
         return out;
     }
@@ -341,6 +343,11 @@ namespace singularis::apps
         PlanReport &report = run.report;
         report.planner = plannerName;
         report.seconds = context.setup->getLastPlanComputationTime();
+        if (atlasPlanner)
+        {
+            report.searchSeconds = atlasPlanner->searchSeconds();
+            report.solveSeconds = atlasPlanner->solveSeconds();
+        }
         if (atlasPlanner && atlasPlanner->atlas())
             report.charts = atlasPlanner->atlas()->chartCount();
         else if (const auto *space = dynamic_cast<const ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get()))

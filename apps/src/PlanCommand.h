@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,9 @@ namespace singularis::apps
         std::string planner;
         std::vector<Eigen::VectorXd> states; ///< dense path in the ambient space (empty unless solved)
         std::size_t charts = 0;
-        double seconds = 0.0;
+        double seconds = 0.0;                ///< OMPL's plan computation time
+        std::optional<double> searchSeconds; ///< atlas planners: AtlasPlanner::searchSeconds()
+        std::optional<double> solveSeconds;  ///< atlas planners: AtlasPlanner::solveSeconds()
         bool interrupted = false;            ///< stopped by Ctrl-C (status timeout)
     };
 

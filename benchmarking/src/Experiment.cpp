@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <stdexcept>
 
@@ -156,9 +157,14 @@ namespace singularis::benchmarking
         {
             const std::string temporary = logPath + ".tmp." + std::to_string(getpid());
             std::error_code error;
-            if (!benchmark.saveResultsToFile(temporary.c_str()))
-                error = std::make_error_code(std::errc::io_error);
-            else
+            // Our own stream: OMPL's saveResultsToFile() falls back to a default file in the
+            // working folder when the path cannot be opened.
+            {
+                std::ofstream out(temporary);
+                if (!out || !benchmark.saveResultsToStream(out) || !out.flush())
+                    error = std::make_error_code(std::errc::io_error);
+            }
+            if (!error)
                 std::filesystem::rename(temporary, logPath, error);
             if (error)
             {

@@ -175,5 +175,10 @@ int main(int argc, char **argv)
         std::cerr << e.what() << "\n";
         return 2;
     }
+    catch (const std::exception &e)  // e.g. a log that cannot be written
+    {
+        std::cerr << "bench_planning: " << e.what() << "\n";
+        return 1;
+    }
     return 0;
 }

@@ -82,6 +82,10 @@ TEST(PlanCli, SinusoidPathIsWrittenWithNamedCoordinatesAndDeterminants)  // Sect
     EXPECT_GT(j["length"].get<double>(), 8.65);  // longer than the straight chord in (q2, q3)
     EXPECT_GT(j["charts"].get<int>(), 10);
     EXPECT_GE(j["time_s"].get<double>(), 0.0);
+    // The search of Algorithm 5.1 is part of the whole solve(), which is part of OMPL's time.
+    EXPECT_GT(j["search_time_s"].get<double>(), 0.0);
+    EXPECT_LT(j["search_time_s"].get<double>(), j["solve_time_s"].get<double>());
+    EXPECT_LE(j["solve_time_s"].get<double>(), j["time_s"].get<double>());
     EXPECT_EQ(j["det_Ly_sign_changes"], 0);
     const std::string picture = readText(svg);
     EXPECT_EQ(picture.rfind("<svg", 0), 0u);
@@ -113,6 +117,7 @@ TEST(PlanCli, OmplPlannersRunThroughTheRegistry)
         ASSERT_EQ(r.status, 0) << r.err;
         const nlohmann::json j = readJson(out);
         EXPECT_EQ(j["status"], "solved") << space;
+        EXPECT_TRUE(j["search_time_s"].is_null() && j["solve_time_s"].is_null()) << space;  // atlas planners only
         EXPECT_LT(j["residual_max"].get<double>(), 1e-8) << space;
         EXPECT_EQ(j["det_Ly_sign_changes"], 0) << space;
         EXPECT_EQ(j["planner"], "ompl:RRTConnect");
