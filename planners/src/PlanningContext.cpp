@@ -103,10 +103,7 @@ namespace singularis::planners
                     std::dynamic_pointer_cast<const mechanisms::JointFormulation>(problem.file.formulation),
                     mechanisms::loadGeometry(problem.file));
                 atlas->setTransitionCost(
-                    clearancePenaltyCost(std::move(model),
-                                         [c = context.constraint](const Eigen::Ref<const Eigen::VectorXd> &x) {
-                                             return c->configuration(x);
-                                         },
+                    clearancePenaltyCost(std::move(model), state_spaces::configurationMap(context.constraint),
                                          *problem.clearancePenalty));
                 atlas->setHeuristic([](const Eigen::VectorXd &x, const Eigen::VectorXd &goal) { return (goal - x).norm(); });
             }

@@ -26,7 +26,7 @@ namespace singularis::plugins
                 in.fail(r.entry, "'fcl' needs link 'geometry' or 'world: obstacles' in a joint-form mechanism");
             return std::make_shared<state_spaces::FclValidityChecker>(
                 r.si, std::make_shared<state_spaces::CollisionModel>(joint, geometry),
-                [c = r.constraint](const Eigen::Ref<const Eigen::VectorXd> &x) { return c->configuration(x); });
+                state_spaces::configurationMap(r.constraint));
         }
 
         /** The box set of a `singularity_boxes` / `workspace_boxes` entry: {file: boxes.json} or
@@ -115,7 +115,7 @@ namespace singularis::plugins
                                                                     ? "avoided" : "allowed");
                 return std::make_shared<state_spaces::BoxSetValidityChecker>(
                     r.si, boxes, r.constraint->configurationDimension(), margin, mode,
-                    [c = r.constraint](const Eigen::Ref<const Eigen::VectorXd> &x) { return c->configuration(x); });
+                    state_spaces::configurationMap(r.constraint));
             };
         }
     }
