@@ -228,6 +228,7 @@ namespace singularis::planners
         const double tolerance = constraint_->getTolerance();
         const double divergence = 4.0 * parameters_.radius + s.norm();
         const solver::DenseLu *matrix = &chordLu_;
+        bool fresh = false;  // the matrix was factorised where the last step started
         double previous = std::numeric_limits<double>::infinity();
         for (unsigned iteration = 0; iteration <= parameters_.newtonIterations; ++iteration)
         {
@@ -235,7 +236,7 @@ namespace singularis::planners
             constraint_->function(x, newtonRhs_.head(k));
             newtonStep_ = x - tangentPoint_;
             newtonRhs_.tail(manifold_).noalias() = c.basis().transpose().lazyProduct(newtonStep_);
-            const double residual = newtonRhs_.norm();
+            double residual = newtonRhs_.norm();
             if (!std::isfinite(residual))
                 return false;
             if (residual <= tolerance)
@@ -244,13 +245,25 @@ namespace singularis::planners
                 break;
             // A factorised matrix is kept while it gains a factor 10 per step (the chord
             // iteration, from the chart's own matrix first); otherwise it is replaced by Newton's
-            // (5.8) at x: [F_x(x); Φ_iᵀ] Δx = −[F; Φ_iᵀ(x − x_j^i)].
+            // (5.8) [F_x(x); Φ_iᵀ] Δx = −[F; Φ_iᵀ(x − x_j^i)], at x or, if a step with an older
+            // matrix went uphill, at the point that step started from.
             if (iteration > 0 && !(residual < 0.1 * previous))
             {
+                if (!fresh && !(residual < previous))
+                {
+                    x = stepStart_;
+                    newtonRhs_ = stepStartRhs_;
+                    residual = previous;
+                }
                 factoriseNewtonMatrix(x, c.basis(), lu_);
                 matrix = &lu_;
+                fresh = true;
             }
+            else
+                fresh = false;
             previous = residual;
+            stepStart_ = x;
+            stepStartRhs_ = newtonRhs_;
             newtonStep_ = newtonRhs_;
             matrix->solveInPlace(newtonStep_);
             x -= newtonStep_;

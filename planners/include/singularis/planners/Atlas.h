@@ -86,8 +86,9 @@ namespace singularis::planners
 
         /** ψ_i(s) (5.7): the solution of F(x) = 0, Φ_iᵀ(x − x_i − Φ_i s) = 0 from the tangent
             point, by the chord variant of (5.8) (F_x frozen at x_i, factorised once per chart)
-            and Newton proper once the chord iteration stalls; false if it does not converge to
-            the constraint's tolerance. */
+            and Newton proper once the chord iteration stalls; a chord step that raised the
+            residual is taken again from where it started, with Newton's matrix there. False if
+            it does not converge to the constraint's tolerance. */
         bool psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const;
 
         /** ψ_i(s) as above, with Newton started from `near` + Φ_i(s − ψ_i⁻¹(near)) instead of the
@@ -153,6 +154,7 @@ namespace singularis::planners
         mutable Eigen::VectorXd newtonStep_;
         mutable Eigen::VectorXd tangentPoint_;
         mutable Eigen::VectorXd chartStep_;  ///< psi() scratch in R^n
+        mutable Eigen::VectorXd stepStart_, stepStartRhs_;  ///< project(): x and its residual before the last step
         mutable Eigen::MatrixXd jacobian_;
         mutable solver::DenseLu lu_;
         mutable solver::DenseLu chordLu_;  ///< [F_x(x_i); Φ_iᵀ] of chordChart_
