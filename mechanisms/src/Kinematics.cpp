@@ -69,7 +69,8 @@ namespace singularis::mechanisms
             }
             const solver::System target = withEquations(formulation.system(), fixing, "fixed");
             const solver::NewtonResult newton = solver::newtonSolve(target, result.q, options);
-            result.converged = newton.converged;
+            // sin(θ − θ*) = 0 also holds at θ* + π: that root is not the configuration asked for.
+            result.converged = newton.converged && formulation.onFixedBranch(fixed, result.q);
             result.residual = newton.residual;
             return result;
         }
@@ -97,7 +98,7 @@ namespace singularis::mechanisms
                     values[name] = e.first + t * (e.second - e.first);
                 const solver::System system = withEquations(formulation.system(), formulation.fixingEquations(values), "fixed");
                 const solver::NewtonResult newton = solver::newtonSolve(system, c.q, options);
-                c.converged = newton.converged;
+                c.converged = newton.converged && formulation.onFixedBranch(values, c.q);
                 c.residual = newton.residual;
                 if (!c.converged)
                     break;

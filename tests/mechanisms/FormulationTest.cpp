@@ -274,3 +274,20 @@ TEST(GoughStewartJoints, InverseKinematicsPlacesThePlatformAtTheTiltTorsionPose)
     ASSERT_TRUE(fk.converged);
     EXPECT_TRUE(f.linkPose(platform, fk.q).isApprox(T, 1e-8));
 }
+
+TEST(Formulation, AFixedAngleFarFromTheSeedKeepsItsValueNotThatPlusPi)
+{
+    // sin(A − A*) = 0 also vanishes at A* + π: Newton from the seed (A = 1.05) lands there for
+    // A* = −1, and the configuration must then come from continuation instead.
+    const auto file = mechanisms::loadMechanismFile(singularis::test::modelPath("four-bar"));
+    const mechanisms::Formulation &f = *file.formulation;
+    for (const double target : {-1.0, -2.0, 2.5})
+    {
+        const auto c = mechanisms::solveConfiguration(f, {{"A", target}}, file.seed);
+        ASSERT_TRUE(c.converged) << target;
+        EXPECT_NEAR(std::remainder(f.coordinateValue(f.coordinateIndex("A"), c.q) - target, 2 * M_PI), 0.0, 1e-9) << target;
+        Eigen::VectorXd phi(f.system().numEquations());
+        f.system().evaluate(c.q, phi);
+        EXPECT_LT(phi.cwiseAbs().maxCoeff(), 1e-9) << target;
+    }
+}

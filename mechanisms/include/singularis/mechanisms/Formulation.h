@@ -115,6 +115,12 @@ namespace singularis::mechanisms
             std::invalid_argument for unknown names or an incomplete orientation. */
         std::vector<solver::Expression> fixingEquations(const std::map<std::string, double> &values) const;
 
+        /** The angles among `values` (and a spatial orientation, as a rotation) take their values
+            at q within `tolerance`, not the other root θ* + π (or a half-turn) of the fixing
+            equations. Value coordinates are not tested: their fixing equations are exact. */
+        bool onFixedBranch(const std::map<std::string, double> &values, const Eigen::Ref<const Eigen::VectorXd> &q,
+                           double tolerance = 1e-6) const;
+
         /** A point of the variable box built from named coordinates (missing ones take a default),
             used to start Newton; not on C in general. */
         virtual Eigen::VectorXd initialGuess(const std::map<std::string, double> &coordinates) const = 0;
