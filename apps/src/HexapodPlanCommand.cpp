@@ -7,6 +7,7 @@
 #include "Commands.h"
 #include "InterruptWatcher.h"
 #include "OutputFile.h"
+#include "PlanCommand.h"
 #include "PlanPlot.h"
 #include "singularis/benchmarking/Experiment.h"
 #include "singularis/mechanisms/WrenchFeasibility.h"
@@ -32,12 +33,14 @@ namespace singularis::apps
                     const std::optional<std::string> &svg)
     {
         const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(file);
+        if (!plannerOption)
+            checkFilePlanner(file, problem);
         const std::string plannerName = plannerOption.value_or(problem.planner);
         const double timeLimit = timeOption.value_or(problem.timeLimit);
         const std::string registered = plannerName.rfind("ompl:", 0) == 0 ? plannerName.substr(5) : plannerName;
         const plugins::PluginRegistry registry = plugins::builtinPlugins();
-        if (!registry.planners().has(registered))
-            throw UsageError{"unknown planner '" + plannerName + "'"};
+        if (const std::string message = unknownPlannerMessage(plannerName); !message.empty())
+            throw UsageError{message};
         const bool ours = benchmarking::ownsItsAtlas(registered);
 
         planners::HexapodPlanningContext context =
@@ -53,7 +56,7 @@ namespace singularis::apps
         const InterruptWatcher watcher;
         const std::atomic<bool> &interrupt = watcher.flag();
         const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
-            ompl::base::timedPlannerTerminationCondition(timeLimit),
+            planners::timeLimitCondition(timeLimit),
             ompl::base::PlannerTerminationCondition([&interrupt] { return interrupt.load(); }));
         const ompl::base::PlannerStatus status = context.setup->solve(ptc);
         const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(planner.get());

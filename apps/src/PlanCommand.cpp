@@ -24,6 +24,7 @@
 #include "PlanPlot.h"
 #include "singularis/benchmarking/Experiment.h"
 #include "singularis/mechanisms/HexapodFile.h"
+#include "singularis/mechanisms/InputError.h"
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/planners/AtlasPlanner.h"
 #include "singularis/plugins/PluginRegistry.h"
@@ -304,18 +305,32 @@ namespace singularis::apps
         return atlasPlanner ? atlasPlanner->atlas() : nullptr;
     }
 
+    std::string unknownPlannerMessage(const std::string &name)
+    {
+        const std::string registered = name.rfind("ompl:", 0) == 0 ? name.substr(5) : name;
+        const plugins::PluginRegistry registry = plugins::builtinPlugins();
+        if (registry.planners().has(registered))
+            return {};
+        std::string known;
+        for (const auto &n : registry.planners().names())
+            known += (known.empty() ? "" : ", ") + (benchmarking::ownsItsAtlas(n) ? n : "ompl:" + n);
+        return "unknown planner '" + name + "' (known: " + known + ")";
+    }
+
+    void checkFilePlanner(const std::string &file, const planners::PlannerSettings &settings)
+    {
+        const std::string message = unknownPlannerMessage(settings.planner);
+        if (!message.empty())
+            throw mechanisms::InputError(file, settings.plannerLine, settings.plannerColumn, message);
+    }
+
     PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
                        const std::atomic<bool> *interrupt)
     {
         const std::string registered = plannerName.rfind("ompl:", 0) == 0 ? plannerName.substr(5) : plannerName;
         const plugins::PluginRegistry registry = plugins::builtinPlugins();
-        if (!registry.planners().has(registered))
-        {
-            std::string known;
-            for (const auto &n : registry.planners().names())
-                known += (known.empty() ? "" : ", ") + (benchmarking::ownsItsAtlas(n) ? n : "ompl:" + n);
-            throw UsageError{"unknown planner '" + plannerName + "' (known: " + known + ")"};
-        }
+        if (const std::string message = unknownPlannerMessage(plannerName); !message.empty())
+            throw UsageError{message};
         const bool ours = benchmarking::ownsItsAtlas(registered);
 
         PlanRun run;
@@ -335,7 +350,7 @@ namespace singularis::apps
                   << context.constraint->getManifoldDimension() << " in R^" << context.constraint->getAmbientDimension()
                   << "), time limit " << timeLimit << " s\n";
 
-        ompl::base::PlannerTerminationCondition ptc = ompl::base::timedPlannerTerminationCondition(timeLimit);
+        ompl::base::PlannerTerminationCondition ptc = planners::timeLimitCondition(timeLimit);
         if (interrupt)
             ptc = ompl::base::plannerOrTerminationCondition(
                 ptc, ompl::base::PlannerTerminationCondition([interrupt] { return interrupt->load(); }));
@@ -399,6 +414,8 @@ namespace singularis::apps
             }
         }
         const planners::PlanningProblem problem = planners::loadPlanningProblem(vm["file"].as<std::string>());
+        if (!vm.count("planner"))
+            checkFilePlanner(vm["file"].as<std::string>(), problem);
         const std::string plannerName = vm.count("planner") ? vm["planner"].as<std::string>() : problem.planner;
         const double timeLimit = vm.count("time-limit") ? vm["time-limit"].as<double>() : problem.timeLimit;
         PlanRun run;

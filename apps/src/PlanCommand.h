@@ -44,6 +44,14 @@ namespace singularis::apps
     /** Runs `plannerName` (`atlas_astar`, `atlas_gbf` or `ompl:NAME`, from the plugin registry) on
         the problem for at most `timeLimit` seconds, or until `*interrupt` is raised, with progress
         on stderr. Throws UsageError for an unknown planner. */
+    /** "unknown planner 'P' (known: ...)" when `name` (a plugin name, or ompl:NAME) is not
+        registered; empty otherwise. */
+    std::string unknownPlannerMessage(const std::string &name);
+
+    /** The planner a problem file names, checked: an unknown one is an InputError at its
+        `planner` key. */
+    void checkFilePlanner(const std::string &file, const planners::PlannerSettings &settings);
+
     PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
                        const std::atomic<bool> *interrupt = nullptr);
 

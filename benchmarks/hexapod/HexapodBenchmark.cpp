@@ -69,7 +69,7 @@ namespace
         c.setup->setup();
         Run r;
         const double begin = cpuSeconds();
-        r.solved = c.setup->solve(timeLimit) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+        r.solved = c.setup->solve(planners::timeLimitCondition(timeLimit)) == ompl::base::PlannerStatus::EXACT_SOLUTION;
         r.cpuSeconds = cpuSeconds() - begin;
         const auto &atlasPlanner = static_cast<const planners::AtlasPlanner &>(*planner);
         r.noPath = atlasPlanner.noPathProved();

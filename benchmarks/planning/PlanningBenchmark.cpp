@@ -103,7 +103,7 @@ namespace
         planner->setFullAtlas(true);
         context.setup->setPlanner(planner);
         const double cpu = benchmarking::processSeconds();
-        const auto status = context.setup->solve(timeLimit);
+        const auto status = context.setup->solve(planners::timeLimitCondition(timeLimit));
         std::cout << std::left << std::setw(24) << name << "full atlas: " << ompl::base::PlannerStatus(status).asString()
                   << ", " << planner->atlas()->chartCount() << " charts in " << std::setprecision(3)
                   << context.setup->getLastPlanComputationTime() << " s (cpu " << benchmarking::processSeconds() - cpu << " s)";
@@ -112,7 +112,7 @@ namespace
             // Re-query: the same start and goal, answered by a graph search on the chart graph.
             context.setup->getProblemDefinition()->clearSolutionPaths();
             const ompl::time::point begin = ompl::time::now();
-            const auto again = context.setup->solve(timeLimit);
+            const auto again = context.setup->solve(planners::timeLimitCondition(timeLimit));
             std::cout << "; re-query " << ompl::base::PlannerStatus(again).asString() << " in "
                       << ompl::time::seconds(ompl::time::now() - begin) << " s";
         }

@@ -281,6 +281,8 @@ namespace singularis::mechanisms
                 const std::string name = in.string(kv.first, "a coordinate name");
                 if (file.formulation->coordinateIndex(name) < 0)
                     in.fail(kv.first, "'seed' names '" + name + "', which is not a named coordinate of this mechanism");
+                if (file.seed.count(name))
+                    in.fail(kv.first, "'" + name + "' is given twice in 'seed'");
                 file.seed[name] = in.number(kv.second, "the seed of '" + name + "'");
             }
         }

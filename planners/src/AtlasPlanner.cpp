@@ -342,7 +342,14 @@ namespace singularis::planners
             startChart = atlas_->addChart(xs);
             if (startChart < 0)
                 return ompl::base::PlannerStatus::INVALID_START;
-            goalChart = atlas_->addChart(xg);
+            // A goal inside the start chart's ball, close to its tangent space (5.10), is reached
+            // through that chart: a second chart there would only make a detour (none at all if
+            // the goal is the start).
+            const Chart &first = atlas_->chart(startChart);
+            const Eigen::VectorXd s = first.psiInverse(xg);
+            const bool nearStart = s.norm() <= atlas_->parameters().radius &&
+                                   (xg - first.tangentPoint(s)).norm() <= atlas_->parameters().epsilon;
+            goalChart = nearStart ? startChart : atlas_->addChart(xg);
             if (goalChart < 0)
                 return ompl::base::PlannerStatus::INVALID_GOAL;
         }
@@ -401,7 +408,10 @@ namespace singularis::planners
                 invalidTransitions_.insert({failed.second, failed.first});
                 continue;
             }
-            states.back() = xg;  // its projection through the goal's chart, up to Newton's tolerance
+            if (states.size() == 1)
+                states.push_back(xg);  // the goal is the start: the path still has both ends
+            else
+                states.back() = xg;  // its projection through the goal's chart, up to Newton's tolerance
 
             auto solution = std::make_shared<ompl::geometric::PathGeometric>(si_);
             ompl::base::State *s = si_->allocState();

@@ -31,6 +31,8 @@ namespace singularis::planners
                 const auto it = std::find(names.begin(), names.end(), name);
                 if (it == names.end())
                     in.fail(kv.first, "'" + what + "' names '" + name + "', which is not one of " + mechanisms::joinNames(names));
+                if (out.count(static_cast<int>(it - names.begin())))
+                    in.fail(kv.first, "'" + name + "' is given twice in '" + what + "'");
                 out[static_cast<int>(it - names.begin())] = in.number(kv.second, "the value of '" + name + "'");
             }
             return out;

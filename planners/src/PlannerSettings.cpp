@@ -4,6 +4,13 @@
 
 namespace singularis::planners
 {
+    ompl::base::PlannerTerminationCondition timeLimitCondition(double seconds)
+    {
+        if (std::isinf(seconds))
+            return ompl::base::plannerNonTerminatingCondition();
+        return ompl::base::timedPlannerTerminationCondition(seconds);
+    }
+
     double readPositive(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &what)
     {
         const double v = in.number(node, what);
@@ -15,7 +22,11 @@ namespace singularis::planners
     void readPlannerSettings(const mechanisms::YamlReader &in, const YAML::Node &planning, PlannerSettings &settings)
     {
         if (const YAML::Node n = planning["planner"])
+        {
             settings.planner = in.string(n, "'planner'");
+            settings.plannerLine = n.Mark().line + 1;
+            settings.plannerColumn = n.Mark().column + 1;
+        }
         if (const YAML::Node n = planning["time_limit"])
             settings.timeLimit = readPositive(in, n, "'time_limit' (seconds)");
         if (const YAML::Node n = planning["r"])

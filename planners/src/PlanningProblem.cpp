@@ -1,5 +1,6 @@
 #include "singularis/planners/PlanningProblem.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -23,6 +24,8 @@ namespace singularis::planners
                 const std::string name = in.string(kv.first, "a coordinate name");
                 if (f.coordinateIndex(name) < 0)
                     in.fail(kv.first, "'" + what + "' names '" + name + "', which is not a named coordinate of this mechanism");
+                if (values.count(name))
+                    in.fail(kv.first, "'" + name + "' is given twice in '" + what + "'");
                 values[name] = in.number(kv.second, "the value of '" + name + "' in '" + what + "'");
             }
             return values;
@@ -31,7 +34,7 @@ namespace singularis::planners
         /** Newton completion of a query configuration; fails at `node` when it does not converge. */
         Eigen::VectorXd complete(const mechanisms::YamlReader &in, const YAML::Node &node, const PlanningProblem &p,
                                  const std::map<std::string, double> &given, const std::map<std::string, double> &seed,
-                                 const std::string &what)
+                                 const std::string &what, int mobility)
         {
             std::map<std::string, double> fixed = given;
             for (const auto &[name, value] : p.fixed)
@@ -53,8 +56,29 @@ namespace singularis::planners
             {
                 std::ostringstream message;
                 message << "the " << what << " configuration could not be completed by Newton (residual " << c.residual
-                        << "): give other coordinates or a '" << what << "_seed' closer to it";
+                        << "): ";
+                if (static_cast<int>(fixed.size()) > mobility)
+                    message << fixed.size() << " coordinates are given for " << mobility
+                            << " degree(s) of freedom, and they must agree to Newton's tolerance: give " << mobility
+                            << " of them";
+                else
+                    message << "give other coordinates or a '" << what << "_seed' closer to it";
                 in.fail(node, message.str());
+            }
+            // The query must lie in the variable box, part of the domain D (Sect. 5.2).
+            const auto &variables = p.file.formulation->system().variables();
+            for (std::size_t i = 0; i < variables.size(); ++i)
+            {
+                const solver::Interval &range = variables[i].range;
+                const double slack = 1e-9 * std::max(1.0, range.width());
+                if (!(c.q[static_cast<Eigen::Index>(i)] >= range.lo - slack && c.q[static_cast<Eigen::Index>(i)] <= range.hi + slack))
+                {
+                    std::ostringstream message;
+                    message << "the " << what << " configuration has " << variables[i].name << " = "
+                            << c.q[static_cast<Eigen::Index>(i)] << ", outside its range [" << range.lo << ", " << range.hi
+                            << "]";
+                    in.fail(node, message.str());
+                }
             }
             return c.q;
         }
@@ -69,7 +93,17 @@ namespace singularis::planners
     {
         PlanningProblem p;
         p.file = mechanisms::loadMechanismFile(path);
-        mechanisms::checkMobility(p.file);
+        const mechanisms::MobilityReport mobility = mechanisms::checkMobility(p.file);
+        if (mobility.assembled && mobility.variables - mobility.mobility < mobility.equations)
+        {
+            // An overconstrained linkage (e.g. a spherical four-bar in spatial joints): M is not
+            // {F = 0} with F_x of full rank, which the atlas (5.8) and OMPL's constrained spaces need.
+            std::ostringstream message;
+            message << "its " << mobility.equations << " equations have rank " << mobility.variables - mobility.mobility
+                    << " at the seed's assembly: the planners need independent equations (write the mechanism "
+                       "without its redundant constraints, e.g. in equation form)";
+            throw mechanisms::InputError(p.file.path, p.file.mobilityLine, p.file.mobilityColumn, message.str());
+        }
         const mechanisms::Formulation &f = *p.file.formulation;
         mechanisms::YamlReader in(path);
         in.readConstants(p.file.root["constants"]);
@@ -133,8 +167,8 @@ namespace singularis::planners
             p.plot = readPlot(in, n, "named coordinate", [&f](const std::string &name) { return f.coordinateIndex(name) >= 0; },
                               "a named coordinate of this mechanism");
 
-        p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start");
-        p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal");
+        p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start", mobility.mobility);
+        p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal", mobility.mobility);
         if (p.avoid)
         {
             // The query must lie in D: b_max > |b(q_s)|, |b(q_g)| (Sect. 5.2).

@@ -143,6 +143,26 @@ TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
     EXPECT_EQ(readJson(out)["status"], "timeout");
 }
 
+TEST(PlanCli, AnInfiniteTimeLimitMeansNoLimitAndAGoalAtTheStartIsReachedAtOnce)
+{
+    // OMPL's timed condition overflows on +inf and stopped at once; and a goal equal to the start
+    // made a detour through other charts.
+    const std::string out = scratch("inf.json");
+    CliRun r = runCli("plan " + singularis::test::modelPath("sinusoid-plan") + " --time-limit inf --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(readJson(out)["status"], "solved");
+
+    const std::string same = sinusoidVariant("start-is-goal", "goal: {q2: 4.325", "goal: {q2: -4.325");
+    r = runCli("plan " + same + " --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "solved");
+    ASSERT_EQ(j["states"].size(), 2u);
+    EXPECT_NEAR(j["length"].get<double>(), 0.0, 1e-9);
+    EXPECT_NEAR(j["states"][1]["q2"].get<double>(), -4.325, 1e-9);
+    EXPECT_EQ(j["charts"].get<int>(), 1);
+}
+
 TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
 {
     struct Case
@@ -158,6 +178,15 @@ TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
         {"unknown_parameter", "  plot:", "  parameters: {range: 2}\n  plot:", ":23:23: planner AtlasAStar has no parameter 'range'"},
         {"bad_simplify", "  r: 0.25\n", "  r: 0.25\n  simplify_equations: maybe\n",
          ":22:23: expected 'simplify_equations' as true or false"},
+        {"repeated_start", "start: {q2: -4.325, q3: -0.378}", "start: {q2: -4.325, q3: -0.378, q2: -4.3}",
+         ":17:35: 'q2' is given twice in 'start'"},
+        {"repeated_seed", "seed: {q1: -0.0001, q2: -4.325, q3: -0.378}", "seed: {q1: -0.0001, q2: -4.325, q3: -0.378, q3: 1}",
+         ":15:45: 'q3' is given twice in 'seed'"},
+        {"goal_out_of_range", "goal: {q2: 4.325", "goal: {q2: 5.5",
+         ":18:9: the goal configuration has q2 = 5.5, outside its range [-5, 5]"},
+        {"overdetermined_start", "start: {q2: -4.325, q3: -0.378}", "start: {q1: 0.1, q2: -4.325, q3: -0.378}",
+         ":17:10: the start configuration could not be completed by Newton"},
+        {"unknown_planner_in_file", "  r: 0.25\n", "  r: 0.25\n  planner: ompl:Foo\n", ":22:12: unknown planner 'ompl:Foo'"},
     };
     for (const Case &c : cases)
     {
@@ -169,6 +198,33 @@ TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
     }
     const std::string model = singularis::test::modelPath("sinusoid-plan");
     EXPECT_EQ(runCli("plan " + model + " --planner ompl:NoSuchPlanner --out " + scratch("x.json")).status, 2);
+    {
+        // An overconstrained linkage (a spherical four-bar in spatial joints, 29 equations of rank 26).
+        const std::string file = scratch("spherical-four-bar.yaml");
+        std::ofstream(file) << "name: spherical-four-bar\n"
+                               "constants: {a0: \"pi/3\", a1: \"pi/9\", a2: \"11*pi/36\", a3: \"pi/4\"}\n"
+                               "kind: spatial\n"
+                               "links: [ground, crank, coupler, rocker]\n"
+                               "joints:\n"
+                               "  - {name: A, type: revolute, between: [ground, crank], at: {ground: [0, 0, 0], crank: [0, 0, 0]},\n"
+                               "     axis: {ground: [0, 0, 1], crank: [0, 0, 1]}, actuated: true}\n"
+                               "  - {name: B, type: revolute, between: [crank, coupler], at: {crank: [0, 0, 0], coupler: [0, 0, 0]},\n"
+                               "     axis: {crank: [\"sin(a1)\", 0, \"cos(a1)\"], coupler: [0, 0, 1]}}\n"
+                               "  - {name: C, type: revolute, between: [coupler, rocker], at: {coupler: [0, 0, 0], rocker: [0, 0, 0]},\n"
+                               "     axis: {coupler: [\"sin(a2)\", 0, \"cos(a2)\"], rocker: [\"sin(a3)\", 0, \"cos(a3)\"]}}\n"
+                               "  - {name: D, type: revolute, between: [ground, rocker], at: {ground: [0, 0, 0], rocker: [0, 0, 0]},\n"
+                               "     axis: {ground: [\"sin(a0)\", 0, \"cos(a0)\"], rocker: [0, 0, 1]}}\n"
+                               "seed: {A: 0.3, B: 0.63558, C: 0.92795, D: 1.50539}\n"
+                               "planning:\n"
+                               "  start: {A: 0.3}\n"
+                               "  goal: {A: 2.5}\n"
+                               "  avoid: forward\n"
+                               "  b_max: 10\n";
+        const CliRun r = runCli("plan " + file + " --out " + scratch("spherical.json"));
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find("equations have rank 26"), std::string::npos) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(scratch("spherical.json")));
+    }
     EXPECT_EQ(runCli("plan " + model).status, 2);  // --out is required
     EXPECT_EQ(runCli("plan " + singularis::test::modelPath("sinusoid") + " --out " + scratch("y.json")).status, 2);
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <yaml-cpp/yaml.h>
 
 #include "singularis/mechanisms/YamlReader.h"
@@ -24,6 +25,8 @@ namespace singularis::planners
     struct PlannerSettings
     {
         std::string planner = "atlas_astar";
+        int plannerLine = 0;    ///< where `planner` is written (1-based; 0: not in the file)
+        int plannerColumn = 0;
         double timeLimit = 10.0;                  ///< seconds
         double radius = 0.25;                     ///< r
         double epsilon = 0.25;                    ///< ε (5.10)
@@ -34,6 +37,10 @@ namespace singularis::planners
         std::string space = "projected";          ///< OMPL planners: atlas | projected | tangent_bundle
         std::vector<PlannerParameter> parameters; ///< further planner parameters, by name
     };
+
+    /** Stops after `seconds`; never, for +∞ (OMPL's timed condition overflows its clock on an
+        infinite duration and stops at once). */
+    ompl::base::PlannerTerminationCondition timeLimitCondition(double seconds);
 
     /** A positive number at `node`; InputError "expected WHAT as a positive number" otherwise. */
     double readPositive(const mechanisms::YamlReader &in, const YAML::Node &node, const std::string &what);
