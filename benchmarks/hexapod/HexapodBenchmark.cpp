@@ -38,6 +38,7 @@ namespace
         {"2", "q1 -> q2", "Eq. (6.19)", "hexacrane-sphere-q1q2", "12", "2", 12, 2},
         {"2", "q2 -> q3", "Eq. (6.19)", "hexacrane-sphere", "30", "14", 30, 14},
         {"2", "q2 -> q3", "Eq. (6.19), sigma free", "hexacrane-sphere-torsion", "56", "166", 56, 166},
+        {"2", "q2 -> q3", "unconstrained", "hexacrane-unconstrained", "40", ">6000", 40, 6000},
         {"Li et al.", "p_s -> p_g", "phi, theta, sigma, z fixed", "li-gough-stewart-plane", "70", "578", 70, 578},
         {"Li et al.", "p_s -> p_g", "phi, theta, sigma fixed", "li-gough-stewart-space", "90", "5400", 90, 5400},
         {"INRIA Hand", "q_s -> q_g", "unconstrained", "inria-left-hand", "<50", "<100", 50, 100},

@@ -83,7 +83,8 @@ TEST_P(HexapodModel, PlansAndEveryStateIsWrenchFeasible)
 
 INSTANTIATE_TEST_SUITE_P(Table61, HexapodModel,
                          ::testing::Values("robocrane-rotation", "robocrane-rotation-theta0", "robocrane-rotation-theta0b",
-                                           "hexacrane-sphere-q1q2", "hexacrane-sphere-torsion", "li-gough-stewart-plane",
+                                           "hexacrane-sphere-q1q2", "hexacrane-sphere-torsion", "hexacrane-unconstrained",
+                                           "li-gough-stewart-plane",
                                            "li-gough-stewart-space", "inria-left-hand"),
                          [](const ::testing::TestParamInfo<const char *> &info) {
                              std::string name = info.param;
