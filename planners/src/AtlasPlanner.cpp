@@ -344,7 +344,7 @@ namespace singularis::planners
                 return ompl::base::PlannerStatus::INVALID_START;
             // A goal inside the start chart's ball, close to its tangent space (5.10), is reached
             // through that chart: a second chart there would only make a detour (none at all if
-            // the goal is the start).
+            // the goal is the start). If that segment cannot be refined, the goal gets its chart.
             const Chart &first = atlas_->chart(startChart);
             const Eigen::VectorXd s = first.psiInverse(xg);
             const bool nearStart = s.norm() <= atlas_->parameters().radius &&
@@ -397,6 +397,13 @@ namespace singularis::planners
             }
             if (ok)
                 ok = refine(path.back(), atlas_->chart(path.back()).centre(), xg, states);
+            if (!ok && failed.first < 0 && !fullAtlas_ && goalChart == startChart && startChart >= 0)
+            {
+                goalChart = atlas_->addChart(xg);
+                if (goalChart < 0)
+                    return ompl::base::PlannerStatus::INVALID_GOAL;
+                continue;
+            }
             if (!ok && failed.first < 0)
             {
                 OMPL_WARN("%s: the path to or from a query point could not be refined", getName().c_str());
