@@ -301,3 +301,31 @@ TEST_F(AtlasAStar, OneDegreeOfFreedomCSpaceIsExpandedAlongTheCurve)
     // The crank turns by 1.45 rad: many states δ apart, not a jump.
     EXPECT_GT(states.size(), 10u);
 }
+
+TEST_F(AtlasAStar, AGoalInTheStartChartBehindAWallGetsItsOwnChart)
+{
+    // The goal lies within r of the start, so the path is first tried through the start chart
+    // alone; a wall across that segment (invalid states, thicker than the states' spacing) makes
+    // its refinement fail, and the planner must then search around it from a chart of its own.
+    Sinusoid p;
+    const Eigen::VectorXd qg = test::configuration(p.file, {{"q2", -4.30}, {"q3", -0.378}});
+    auto constraint = std::make_shared<state_spaces::SingularityFreeConstraint>(p.file.formulation, 12.0);
+    const int sign = constraint->determinant(p.qs) > 0 ? 1 : -1;
+    auto ss = test::constrainedSetup(constraint, constraint->lift(p.qs), constraint->lift(qg), sign);
+    const auto domain = std::make_shared<state_spaces::DomainValidityChecker>(ss->getSpaceInformation(), constraint, sign);
+    const auto inWall = [](const Eigen::VectorXd &x) { return x[1] > -4.32 && x[1] < -4.31 && std::abs(x[2] + 0.378) < 0.05; };
+    ss->setStateValidityChecker([domain, inWall](const ompl::base::State *s) {
+        return domain->isValid(s) && !inWall(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+    });
+    auto planner = atlasPlanner<planners::AtlasAStar>(ss, 0.1, 0.1);
+    planner->setDelta(0.002);
+    ASSERT_EQ(ss->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const auto states = test::pathStates(ss->getSolutionPath());
+    EXPECT_GT(planner->atlas()->chartCount(), 1u);
+    for (const auto &x : states)
+        EXPECT_FALSE(inWall(x)) << x.transpose();
+    const test::PathCheck c = test::checkPath(*constraint, {}, states);
+    EXPECT_LT(c.maxResidual, 1e-8);
+    EXPECT_EQ(c.offBranch, 0);
+    EXPECT_LT((states.back() - constraint->lift(qg)).norm(), 1e-9);
+}
