@@ -173,8 +173,8 @@ namespace singularis::apps
         if (f.hasOutputs() && static_cast<int>(L.zColumns().size()) == L.rows)
             detLz.emplace(L, L.zColumns(), nq);
         double residual = 0.0, length = 0.0;
-        int signChanges = 0;
-        double previousDet = 0.0;
+        int signChanges = 0, signChangesLz = 0;
+        double previousDet = 0.0, previousDetLz = 0.0;
         for (std::size_t k = 0; k < report.states.size(); ++k)
         {
             const Eigen::VectorXd &x = report.states[k];
@@ -188,11 +188,15 @@ namespace singularis::apps
             out["states"].push_back(state);
             const double dy = detLy ? detLy->value(q) : std::nan("");
             out["det_Ly"].push_back(jsonNumber(dy));
+            const double dz = detLz ? detLz->value(q) : std::nan("");
             if (f.hasOutputs())
-                out["det_Lz"].push_back(detLz ? jsonNumber(detLz->value(q)) : nlohmann::json(nullptr));
+                out["det_Lz"].push_back(detLz ? jsonNumber(dz) : nlohmann::json(nullptr));
             if (k > 0 && dy * previousDet < 0.0)
                 ++signChanges;
+            if (k > 0 && dz * previousDetLz < 0.0)
+                ++signChangesLz;
             previousDet = dy;
+            previousDetLz = dz;
             residual = std::max(residual, c.residual(x));
             if (k > 0)
                 length += (x - report.states[k - 1]).norm();
@@ -200,6 +204,8 @@ namespace singularis::apps
         out["residual_max"] = report.states.empty() ? nlohmann::json(nullptr) : jsonNumber(residual);
         out["length"] = report.states.empty() ? nlohmann::json(nullptr) : jsonNumber(length);
         out["det_Ly_sign_changes"] = signChanges;
+        if (detLz)
+            out["det_Lz_sign_changes"] = signChangesLz;
         out["charts"] = report.charts;
         out["time_s"] = report.seconds;
         out["search_time_s"] = report.searchSeconds ? jsonNumber(*report.searchSeconds) : nlohmann::json(nullptr);

@@ -135,6 +135,23 @@ TEST(PlanCli, DisconnectedQueryReportsNoPathWithExitZero)  // Algorithm 5.1, lin
     EXPECT_GT(j["charts"].get<int>(), 100);
 }
 
+TEST(PlanCli, BothDeterminantsAndTheirSignChangesAreReported)
+{
+    // The 3-RRR has outputs: det L_z is reported with det L_y, and so are its sign changes. Two
+    // legs change working mode (Fig. 5.13), across inverse singularities.
+    const std::string out = scratch("three-rrr.json");
+    const CliRun r = runCli("plan " + singularis::test::modelPath("three-rrr-mode-change") + " --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    ASSERT_EQ(j["det_Lz"].size(), j["states"].size());
+    int changes = 0;
+    for (std::size_t k = 1; k < j["det_Lz"].size(); ++k)
+        changes += j["det_Lz"][k].get<double>() * j["det_Lz"][k - 1].get<double>() < 0.0;
+    EXPECT_GE(changes, 2);
+    EXPECT_EQ(j["det_Lz_sign_changes"].get<int>(), changes);
+    EXPECT_EQ(j["det_Ly_sign_changes"].get<int>(), 0);
+}
+
 TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
 {
     const std::string out = scratch("timeout.json");
