@@ -56,7 +56,7 @@ planning:
   cost: {sphere_arc: {center: [0, 0, zc], radius: rs}}
   length_margin: 5
   force_margin: 0.05
-  planner: atlas_gbf                # A* also solves it, in a few seconds
+  planner: atlas_gbf                # A* also solves it, in about half a second
   r: 8
   epsilon: 4
   delta: 4
