@@ -166,7 +166,39 @@ namespace singularis::planners
         }
         else
         {
-            ws.keys.clear();
+            // Keys with equal hashes are grouped in an open-addressing table (linear probing, no
+            // deletion: all entries of one hash lie in the run that starts at its home slot).
+            const std::size_t estimate = static_cast<std::size_t>(m) * static_cast<std::size_t>(n);
+            std::size_t slots = 64;
+            while (slots < 2 * estimate)
+                slots *= 2;
+            ws.table.assign(slots, {0, -1});
+            std::size_t used = 0;
+            const auto insert = [&](std::uint64_t hash, int pos) {
+                if (2 * (used + 1) > ws.table.size())
+                {
+                    // Rehash into a table twice the size (degenerate vertices with many faces).
+                    std::vector<std::pair<std::uint64_t, int>> old;
+                    old.swap(ws.table);
+                    ws.table.assign(2 * old.size(), {0, -1});
+                    const std::size_t mask = ws.table.size() - 1;
+                    for (const auto &entry : old)
+                        if (entry.second >= 0)
+                        {
+                            std::size_t at = static_cast<std::size_t>(entry.first) & mask;
+                            while (ws.table[at].second >= 0)
+                                at = (at + 1) & mask;
+                            ws.table[at] = entry;
+                        }
+                }
+                const std::size_t mask = ws.table.size() - 1;
+                std::size_t at = static_cast<std::size_t>(hash) & mask;
+                for (; ws.table[at].second >= 0; at = (at + 1) & mask)
+                    if (ws.table[at].first == hash && ws.table[at].second != pos)
+                        ws.pairs.emplace_back(std::min(pos, ws.table[at].second), std::max(pos, ws.table[at].second));
+                ws.table[at] = {hash, pos};
+                ++used;
+            };
             const int pick = n - 2;
             for (int pos = 0; pos < m; ++pos)
             {
@@ -189,7 +221,7 @@ namespace singularis::planners
                     std::uint64_t hash = 0;
                     for (const int c : ws.chosen)
                         hash = mix(hash, faces[static_cast<std::size_t>(c)]);
-                    ws.keys.emplace_back(hash, pos);
+                    insert(hash, pos);
                     int k = pick - 1;
                     while (k >= 0 && ws.chosen[static_cast<std::size_t>(k)] == others - pick + k)
                         --k;
@@ -199,18 +231,6 @@ namespace singularis::planners
                     for (int l = k + 1; l < pick; ++l)
                         ws.chosen[static_cast<std::size_t>(l)] = ws.chosen[static_cast<std::size_t>(l - 1)] + 1;
                 }
-            }
-            std::sort(ws.keys.begin(), ws.keys.end());
-            for (std::size_t first = 0; first < ws.keys.size();)
-            {
-                std::size_t last = first + 1;
-                while (last < ws.keys.size() && ws.keys[last].first == ws.keys[first].first)
-                    ++last;
-                for (std::size_t i = first; i < last; ++i)
-                    for (std::size_t j = i + 1; j < last; ++j)
-                        if (ws.keys[i].second != ws.keys[j].second)
-                            ws.pairs.emplace_back(ws.keys[i].second, ws.keys[j].second);
-                first = last;
             }
             std::sort(ws.pairs.begin(), ws.pairs.end());
             ws.pairs.erase(std::unique(ws.pairs.begin(), ws.pairs.end()), ws.pairs.end());

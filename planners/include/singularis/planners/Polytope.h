@@ -47,7 +47,7 @@ namespace singularis::planners
             std::vector<int> index;
             std::vector<int> onFace;
             std::vector<Vertex> created;
-            std::vector<std::pair<std::uint64_t, int>> keys;  ///< (hash of n − 1 faces, position in onFace)
+            std::vector<std::pair<std::uint64_t, int>> table;  ///< (hash of n − 2 faces, position in onFace); -1: empty
             std::vector<std::pair<int, int>> pairs;           ///< candidate edges, positions in onFace
             std::vector<std::pair<int, int>> faceEdges;       ///< old edges between old vertices on the face
             std::vector<int> chosen;
