@@ -63,6 +63,7 @@ namespace singularis::apps
         const mechanisms::SingularitySet set = watchedSet(problem);
         mechanisms::SingularitySystemOptions systemOptions;
         systemOptions.extraEquations = f.fixingEquations(problem.fixed);
+        systemOptions.extraInequalities = f.fixingBranches(problem.fixed);
         const mechanisms::SingularitySystem system = mechanisms::buildSingularitySystem(f, set, systemOptions);
         solver::BranchAndPruneOptions solverOptions;
         solverOptions.sigma = sigma;

@@ -12,6 +12,17 @@ namespace singularis::apps
 {
     void writeAtomically(const std::string &path, const std::string &content)
     {
+        std::error_code status;
+        if (std::filesystem::exists(path, status) && !std::filesystem::is_regular_file(path, status))
+        {
+            // A device, a pipe or a directory is written into (or refused), never renamed over.
+            std::ofstream out(path, std::ios::binary);
+            out << content;
+            out.flush();
+            if (!out)
+                throw UsageError{"cannot write '" + path + "'"};
+            return;
+        }
         const std::string temporary = path + ".tmp." + std::to_string(getpid());
         {
             std::ofstream out(temporary, std::ios::binary | std::ios::trunc);

@@ -213,7 +213,8 @@ namespace singularis::apps
         }
 
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
-        mechanisms::checkMobility(file);
+        mechanisms::requireIndependentEquations(file, mechanisms::checkMobility(file),
+                                                "the singularity systems");
         const mechanisms::Formulation &f = *file.formulation;
 
         mechanisms::SingularitySystem system;
@@ -223,6 +224,7 @@ namespace singularis::apps
             mechanisms::SingularitySystemOptions systemOptions;
             systemOptions.epsilon = epsilon;
             systemOptions.extraEquations = f.fixingEquations(fixed);
+            systemOptions.extraInequalities = f.fixingBranches(fixed);
             system = mechanisms::buildSingularitySystem(f, set, systemOptions);
             if (!plotNames.empty())
                 projection.emplace(f, system.system, plotNames);

@@ -145,6 +145,8 @@ namespace singularis::mechanisms
         for (const auto &[coordinateName, target] : values)
         {
             const int index = coordinateIndex(coordinateName);
+            if (index < 0)
+                throw std::invalid_argument("unknown coordinate '" + coordinateName + "'");
             const NamedCoordinate &c = coordinates_[index];
             if (c.type == NamedCoordinate::Type::Angle &&
                 !(std::abs(std::remainder(coordinateValue(index, q) - target, 2.0 * M_PI)) <= tolerance))
@@ -207,6 +209,36 @@ namespace singularis::mechanisms
             equations.push_back(M[1][0] - M[0][1]);
         }
         return equations;
+    }
+
+    std::vector<solver::Expression> Formulation::fixingBranches(const std::map<std::string, double> &values) const
+    {
+        fixingEquations(values);  // the same names, and a complete orientation
+        std::vector<solver::Expression> inequalities;
+        double orientation[3] = {0.0, 0.0, 0.0};
+        bool orientationGiven = false;
+        for (const auto &[coordinateName, target] : values)
+        {
+            const NamedCoordinate &c = coordinates_[coordinateIndex(coordinateName)];
+            if (c.type == NamedCoordinate::Type::Angle)
+                inequalities.push_back(c.cosine * std::cos(target) + c.sine * std::sin(target));  // cos(θ − θ*) ≥ 0
+            if (c.type == NamedCoordinate::Type::Orientation)
+            {
+                orientation[c.orientationComponent] = target;
+                orientationGiven = true;
+            }
+        }
+        if (orientationGiven)
+        {
+            // tr(R*ᵀR) − 1 = 2 cos(angle of R*ᵀR) ≥ 0: not a half-turn away from R*.
+            const Eigen::Matrix3d target = tiltTorsionRotation(orientation[0], orientation[1], orientation[2]);
+            solver::Expression trace(-1.0);
+            for (int i = 0; i < 3; ++i)
+                for (int k = 0; k < 3; ++k)
+                    trace = trace + target(k, i) * outputRotation_[k][i];
+            inequalities.push_back(trace);
+        }
+        return inequalities;
     }
 
     int Formulation::reduceVelocityRows(const Eigen::Ref<const Eigen::VectorXd> &q)

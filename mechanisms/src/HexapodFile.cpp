@@ -111,7 +111,7 @@ namespace singularis::mechanisms
             const YAML::Node root = YAML::LoadFile(path);
             return root.IsMap() && root["hexapod"];
         }
-        catch (const YAML::Exception &)
+        catch (const std::exception &)  // YAML errors, and reading a directory
         {
             return false;
         }

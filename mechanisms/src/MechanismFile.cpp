@@ -297,6 +297,18 @@ namespace singularis::mechanisms
         return report;
     }
 
+    void requireIndependentEquations(const MechanismFile &file, const MobilityReport &report, const std::string &who)
+    {
+        const int rank = report.variables - report.mobility;
+        if (!report.assembled || rank >= report.equations)
+            return;
+        std::ostringstream message;
+        message << "its " << report.equations << " equations have rank " << rank << " at the seed's assembly: " << who
+                << " need independent equations (write the mechanism without its redundant constraints, e.g. in "
+                   "equation form)";
+        throw InputError(file.path, file.mobilityLine, file.mobilityColumn, message.str());
+    }
+
     std::map<std::string, double> parseAssignments(const std::string &text)
     {
         std::map<std::string, double> values;
@@ -308,6 +320,8 @@ namespace singularis::mechanisms
             if (eq == std::string::npos || eq == 0)
                 throw std::invalid_argument("expected name=value, got '" + item + "'");
             const std::string name = item.substr(0, eq);
+            if (values.count(name))
+                throw std::invalid_argument("'" + name + "' is given twice");
             try
             {
                 const solver::Expression e =

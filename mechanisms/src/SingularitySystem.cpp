@@ -227,6 +227,8 @@ namespace singularis::mechanisms
         s.configuration = formulation.system();
         for (const Expression &e : options.extraEquations)
             s.configuration.addEquation(e, "fixed");
+        for (const Expression &g : options.extraInequalities)
+            s.configuration.addInequality(g, "fixed branch");
         s.system = s.configuration;
         s.configurationVariables = static_cast<int>(formulation.system().numVariables());
         s.configurationEquations = static_cast<int>(s.configuration.numEquations());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <set>
 
 #include "singularis/mechanisms/InputError.h"
@@ -32,6 +33,9 @@ namespace singularis::mechanisms
 
     YAML::Node loadYamlFile(const std::string &path)
     {
+        std::error_code status;
+        if (std::filesystem::is_directory(path, status))
+            throw InputError(path, 0, 0, "is a directory, not a YAML file");
         try
         {
             return YAML::LoadFile(path);

@@ -93,17 +93,9 @@ namespace singularis::planners
     {
         PlanningProblem p;
         p.file = mechanisms::loadMechanismFile(path);
+        // M must be {F = 0} with F_x of full rank, for the atlas (5.8) and OMPL's constrained spaces.
         const mechanisms::MobilityReport mobility = mechanisms::checkMobility(p.file);
-        if (mobility.assembled && mobility.variables - mobility.mobility < mobility.equations)
-        {
-            // An overconstrained linkage (e.g. a spherical four-bar in spatial joints): M is not
-            // {F = 0} with F_x of full rank, which the atlas (5.8) and OMPL's constrained spaces need.
-            std::ostringstream message;
-            message << "its " << mobility.equations << " equations have rank " << mobility.variables - mobility.mobility
-                    << " at the seed's assembly: the planners need independent equations (write the mechanism "
-                       "without its redundant constraints, e.g. in equation form)";
-            throw mechanisms::InputError(p.file.path, p.file.mobilityLine, p.file.mobilityColumn, message.str());
-        }
+        mechanisms::requireIndependentEquations(p.file, mobility, "the planners");
         const mechanisms::Formulation &f = *p.file.formulation;
         mechanisms::YamlReader in(path);
         in.readConstants(p.file.root["constants"]);

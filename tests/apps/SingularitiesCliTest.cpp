@@ -1,7 +1,9 @@
 // End-to-end tests of `singularis singularities`: the JSON files, the portraits, bad flags,
 // limits and Ctrl-C.
+#include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -267,4 +269,65 @@ TEST(SingularitiesCli, CtrlCStopsTheRunAndStillWritesWhatWasFound)
     EXPECT_EQ(boxes["stats"]["complete"], false);
     EXPECT_EQ(boxes["stats"]["interrupted"], true);
     EXPECT_FALSE(fs::exists(out + ".tmp"));
+}
+
+TEST(SingularitiesCli, AFixedAngleSliceHoldsThatAngleOnly)
+{
+    // --fix A=0.7 adds sin(A − 0.7) = 0, which A = 0.7 − π also solves: the slice keeps
+    // cos(A − 0.7) ≥ 0. An offset slider-crank (crank 1, rod 2.5, offset 0.5) at A = 0.7 has two
+    // assemblies, P = cos 0.7 ± sqrt(2.5² − (0.5 − sin 0.7)²).
+    const std::string dir = scratch();
+    const std::string file = dir + "/slider-crank.yaml";
+    std::ofstream(file) << "name: slider_crank\n"
+                           "constants: {r: 1.0, l: 2.5, e: 0.5}\n"
+                           "kind: planar\n"
+                           "links: [ground, crank, rod, slider]\n"
+                           "joints:\n"
+                           "  - {name: A, type: revolute, between: [ground, crank], at: {ground: [0, 0], crank: [0, 0]}}\n"
+                           "  - {name: B, type: revolute, between: [crank, rod], at: {crank: [r, 0], rod: [0, 0]}}\n"
+                           "  - {name: C, type: revolute, between: [rod, slider], at: {rod: [l, 0], slider: [0, 0]}}\n"
+                           "  - {name: P, type: prismatic, between: [ground, slider], at: {ground: [0, e], slider: [0, 0]},\n"
+                           "     axis: {ground: [1, 0]}, actuated: true}\n"
+                           "seed: {A: 0.7, B: -0.7577, C: 0.0577, P: 3.2607}\n";
+    const CliRun r = runCli("singularities " + file + " --set cspace --fix A=0.7 --sigma 0.01 --quiet --out " + dir +
+                            "/boxes.json --points " + dir + "/points.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto points = nlohmann::json::parse(readText(dir + "/points.json"))["points"];
+    ASSERT_EQ(points.size(), 2u);
+    const double root = std::sqrt(2.5 * 2.5 - std::pow(0.5 - std::sin(0.7), 2));
+    std::vector<double> p;
+    for (const auto &point : points)
+    {
+        EXPECT_NEAR(point["coordinates"]["A"].get<double>(), 0.7, 1e-9);
+        p.push_back(point["coordinates"]["P"].get<double>());
+    }
+    std::sort(p.begin(), p.end());
+    EXPECT_NEAR(p[0], std::cos(0.7) - root, 1e-9);
+    EXPECT_NEAR(p[1], std::cos(0.7) + root, 1e-9);
+}
+
+TEST(SingularitiesCli, AnOverconstrainedLinkageIsAnInputErrorNotACrash)
+{
+    // A planar four-bar written with spatial revolute joints: 29 equations of rank 26. Its LP
+    // relaxations made CLP abort on an assertion; the command now refuses the file.
+    const std::string dir = scratch();
+    const std::string file = dir + "/four-bar-spatial.yaml";
+    std::ofstream(file) << "name: four_bar_spatial\n"
+                           "constants: {lAD: 2.0, lAB: 1.2, lBC: 1.0, lDC: 1.5}\n"
+                           "kind: spatial\n"
+                           "links: [ground, crank, coupler, rocker]\n"
+                           "joints:\n"
+                           "  - {name: A, type: revolute, between: [ground, crank], at: {ground: [0, 0, 0], crank: [0, 0, 0]},\n"
+                           "     axis: {ground: [0, 0, 1], crank: [0, 0, 1]}, actuated: true}\n"
+                           "  - {name: B, type: revolute, between: [crank, coupler], at: {crank: [lAB, 0, 0], coupler: [0, 0, 0]},\n"
+                           "     axis: {crank: [0, 0, 1], coupler: [0, 0, 1]}}\n"
+                           "  - {name: C, type: revolute, between: [coupler, rocker], at: {coupler: [lBC, 0, 0], rocker: [lDC, 0, 0]},\n"
+                           "     axis: {coupler: [0, 0, 1], rocker: [0, 0, 1]}}\n"
+                           "  - {name: D, type: revolute, between: [ground, rocker], at: {ground: [lAD, 0, 0], rocker: [0, 0, 0]},\n"
+                           "     axis: {ground: [0, 0, 1], rocker: [0, 0, 1]}}\n"
+                           "seed: {A: 0.5, B: 0.5349, C: 0.8310, D: 1.8659}\n";
+    const CliRun r = runCli("singularities " + file + " --set forward --sigma 0.05 --out " + dir + "/boxes.json");
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("equations have rank"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/boxes.json"));
 }

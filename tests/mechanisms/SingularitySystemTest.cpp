@@ -160,7 +160,7 @@ TEST(ThreeSliderSingularitySystems, TheRatesOfIOCarryTheNonzeroCondition)
     // At the bifurcation (0, 0, 1), Lᵀλ = 0 for λ ∝ (1, −1): an IIM point, where m_u = 0, which
     // (3.22) excludes from IO although the equalities of (2.14) hold.
     const auto file = test::loadModel("three-slider");
-    const auto io = mechanisms::buildSingularitySystem(*file.formulation, SingularitySet::IO, {2e-3, {}, true});
+    const auto io = mechanisms::buildSingularitySystem(*file.formulation, SingularitySet::IO, {2e-3, {}, true, {}});
     const Eigen::VectorXd x = point(Eigen::Vector3d(0, 0, 1), Eigen::Vector2d(1, -1) / std::sqrt(2.0),
                                     Eigen::VectorXd::Zero(1));
     EXPECT_LT(io.system.residual(x), 1e-15);
@@ -185,7 +185,7 @@ TEST(SingularitySystems, SetsNeedTheBlocksTheyAreDefinedFrom)
     EXPECT_NO_THROW(mechanisms::buildSingularitySystem(*sinusoid.formulation, SingularitySet::Forward));
     EXPECT_NO_THROW(mechanisms::buildSingularitySystem(*sinusoid.formulation, SingularitySet::II));
     EXPECT_NO_THROW(mechanisms::buildSingularitySystem(*sinusoid.formulation, SingularitySet::IIM));
-    EXPECT_THROW(mechanisms::buildSingularitySystem(*sinusoid.formulation, SingularitySet::Forward, {0.0, {}, true}),
+    EXPECT_THROW(mechanisms::buildSingularitySystem(*sinusoid.formulation, SingularitySet::Forward, {0.0, {}, true, {}}),
                  std::invalid_argument);
 }
 

@@ -115,9 +115,15 @@ namespace singularis::mechanisms
             std::invalid_argument for unknown names or an incomplete orientation. */
         std::vector<solver::Expression> fixingEquations(const std::map<std::string, double> &values) const;
 
+        /** Inequalities g ≥ 0 that keep the branch of fixingEquations(values) asked for: cos(θ − θ*)
+            ≥ 0 for an angle, tr(R*ᵀR) − 1 ≥ 0 for an orientation (no half-turn), so that a solver
+            enumerating every solution (a slice of a singularity set) does not return θ* + π too. */
+        std::vector<solver::Expression> fixingBranches(const std::map<std::string, double> &values) const;
+
         /** The angles among `values` (and a spatial orientation, as a rotation) take their values
             at q within `tolerance`, not the other root θ* + π (or a half-turn) of the fixing
-            equations. Value coordinates are not tested: their fixing equations are exact. */
+            equations. Value coordinates are not tested: their fixing equations are exact. Throws
+            std::invalid_argument for unknown names. */
         bool onFixedBranch(const std::map<std::string, double> &values, const Eigen::Ref<const Eigen::VectorXd> &q,
                            double tolerance = 1e-6) const;
 

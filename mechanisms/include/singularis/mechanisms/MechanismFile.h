@@ -34,6 +34,12 @@ namespace singularis::mechanisms
         the mechanism is not non-redundant (n = dim C = number of inputs = number of outputs). */
     MobilityReport checkMobility(const MechanismFile &file);
 
+    /** Throws InputError when Φ's equations are not independent at the assembly of `report`
+        (an overconstrained linkage such as a spherical four-bar in spatial joints): the
+        planners' manifolds and the singularity solver need a Jacobian of full row rank.
+        `who` names what needs it. */
+    void requireIndependentEquations(const MechanismFile &file, const MobilityReport &report, const std::string &who);
+
     /** Parses `name=value,name=value` (values may be expressions of `pi`); throws
         std::invalid_argument with what was expected. */
     std::map<std::string, double> parseAssignments(const std::string &text);

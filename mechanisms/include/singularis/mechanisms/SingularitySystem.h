@@ -22,6 +22,8 @@ namespace singularis::mechanisms
             one per row of two constant entries, which branch and prune eliminates (same q-set,
             Sect. 2.1). */
         bool allowTransposed = true;
+        /** Inequalities g(q) ≥ 0 added with extraEquations, e.g. Formulation::fixingBranches(). */
+        std::vector<solver::Expression> extraInequalities;
     };
 
     /** A singularity set as the solution set of a polynomial system (Sect. 2.1, 2.3, 3.3).
