@@ -107,7 +107,13 @@ namespace singularis::apps
             std::cout << "\n";
         }
         else
-            std::cout << "assembled configuration: none found (mobility counted as variables - equations)\n";
+        {
+            // Nothing checked the equations: not "ok".
+            std::cout << "assembled configuration: none found from the seed and 200 random starts (mobility "
+                         "counted as variables - equations)\n";
+            std::cout << "status: no assembly\n";
+            return 1;
+        }
         std::cout << "status: ok\n";
         return 0;
     }

@@ -2,6 +2,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <unistd.h>
@@ -24,6 +25,19 @@ TEST(Cli, CheckSucceedsOnEveryBundledModel)
         EXPECT_NE(r.out.find("status: ok"), std::string::npos) << name << "\n" << r.out;
         EXPECT_NE(r.out.find("mobility: "), std::string::npos) << name;
     }
+}
+
+TEST(Cli, CheckWithoutAnAssemblyIsNotOk)
+{
+    // x² + y² = −1 has no real point: nothing verified the equations, so no "status: ok".
+    const std::string file = (std::filesystem::temp_directory_path() / ("no-assembly-" + std::to_string(getpid()) + ".yaml")).string();
+    std::ofstream(file) << "name: no-assembly\nvariables: {x: [-2, 2], y: [-2, 2]}\n"
+                           "equations:\n  - x^2 + y^2 + 1 = 0\ninputs: [x]\n";
+    const CliRun r = runCli("check " + file);
+    std::filesystem::remove(file);
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("status: no assembly"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("status: ok"), std::string::npos) << r.out;
 }
 
 TEST(Cli, CheckPrintsTheThreeRRRNumbers)
