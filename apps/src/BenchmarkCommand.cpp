@@ -51,14 +51,6 @@ namespace singularis::apps
             return registry;
         }
 
-        /** Fails before any run when the folder of `path` does not exist. */
-        void checkWritable(const std::string &path)
-        {
-            const fs::path parent = fs::path(path).parent_path();
-            if (!parent.empty() && !fs::is_directory(parent))
-                throw UsageError{"cannot write '" + path + "': no folder '" + parent.string() + "'"};
-        }
-
         benchmarking::RunObserver progress(unsigned runCount, bool quiet)
         {
             if (quiet)

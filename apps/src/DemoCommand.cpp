@@ -53,6 +53,13 @@ namespace singularis::apps
             throw UsageError{std::string("--time-limit must be positive\n") + usage};
         if (vm["threads"].as<int>() < 1)
             throw UsageError{std::string("--threads must be at least 1\n") + usage};
+        // The output folder, before the computation.
+        const std::filesystem::path dir = vm["out-dir"].as<std::string>();
+        std::error_code error;
+        std::filesystem::create_directories(dir, error);
+        if (error || !std::filesystem::is_directory(dir))
+            throw UsageError{"cannot create the folder '" + dir.string() + "'" + (error ? ": " + error.message() : "")};
+        checkWritable((dir / "path.json").string());
 
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::RNG::setSeed(1);
@@ -94,18 +101,13 @@ namespace singularis::apps
         for (const auto &b : boxes.boxes)
             projection.project(b.box, projected);
 
-        const std::filesystem::path dir = vm["out-dir"].as<std::string>();
-        std::error_code error;
-        std::filesystem::create_directories(dir, error);
-        if (error)
-            throw UsageError{"cannot create '" + dir.string() + "': " + error.message()};
         const bool interrupted = watcher.flag();
         const std::string boxesText = boxesJson(system, boxes, solverOptions, interrupted).dump(1) + "\n";
         const std::string pathText = planJson(problem, run.context, run.report).dump(2) + "\n";
         const std::string svgText = planSvg(problem, run.context, run.report, run.atlas(), projected);
-        writeAtomically((dir / "singularities.json").string(), boxesText);
-        writeAtomically((dir / "path.json").string(), pathText);
-        writeAtomically((dir / "demo.svg").string(), svgText);
+        writeAllAtomically({{(dir / "singularities.json").string(), boxesText},
+                            {(dir / "path.json").string(), pathText},
+                            {(dir / "demo.svg").string(), svgText}});
         std::cout << problem.file.name << ": " << boxes.boxes.size() << " " << toString(set)
                   << " singularity boxes (sigma " << sigma << "), path " << run.report.status << " with "
                   << run.report.planner << " (" << run.report.charts << " charts, " << run.report.states.size()

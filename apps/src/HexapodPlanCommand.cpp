@@ -130,7 +130,7 @@ namespace singularis::apps
         json["charts"] = atlasPlanner && atlasPlanner->atlas() ? atlasPlanner->atlas()->chartCount() : 0;
         json["time_s"] = context.setup->getLastPlanComputationTime();
         json["interrupted"] = interrupted;
-        writeAtomically(out, json.dump(2) + "\n");
+        std::vector<std::pair<std::string, std::string>> outputs{{out, json.dump(2) + "\n"}};
         if (svg)
         {
             auto project = [&problem](const Eigen::VectorXd &x) {
@@ -148,8 +148,9 @@ namespace singularis::apps
                 picture.path.push_back(project(x));
             picture.start = project(context.start);
             picture.goal = project(context.goal);
-            writeAtomically(*svg, planPlotSvg(picture, plotPlane(picture)));
+            outputs.emplace_back(*svg, planPlotSvg(picture, plotPlane(picture)));
         }
+        writeAllAtomically(outputs);
         std::cerr << "plan: " << json["status"].get<std::string>() << " in " << json["time_s"].get<double>() << " s, "
                   << json["charts"].get<std::size_t>() << " charts";
         if (any)

@@ -402,6 +402,14 @@ namespace singularis::apps
         if (vm.count("time-limit") && !(vm["time-limit"].as<double>() > 0.0))
             throw UsageError{std::string("--time-limit must be positive\n") + usage};
 
+        checkWritable(vm["out"].as<std::string>());  // before planning, not after
+        if (vm.count("svg"))
+        {
+            checkWritable(vm["svg"].as<std::string>());
+            if (std::filesystem::weakly_canonical(vm["svg"].as<std::string>()) ==
+                std::filesystem::weakly_canonical(vm["out"].as<std::string>()))
+                throw UsageError{std::string("--out and --svg must name different files\n") + usage};
+        }
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::RNG::setSeed(vm["seed"].as<unsigned>());  // before any planner draws a number
         if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))
@@ -438,10 +446,10 @@ namespace singularis::apps
         const planners::PlanningContext &context = run.context;
 
         const nlohmann::json json = planJson(problem, context, report);
-        writeAtomically(vm["out"].as<std::string>(), json.dump(2) + "\n");
+        std::vector<std::pair<std::string, std::string>> outputs{{vm["out"].as<std::string>(), json.dump(2) + "\n"}};
         if (vm.count("svg"))
-            writeAtomically(vm["svg"].as<std::string>(),
-                            planSvg(problem, context, report, run.atlas()));
+            outputs.emplace_back(vm["svg"].as<std::string>(), planSvg(problem, context, report, run.atlas()));
+        writeAllAtomically(outputs);
         std::cerr << "plan: " << report.status << " in " << report.seconds << " s, " << report.charts << " charts";
         if (!report.states.empty())
             std::cerr << ", " << report.states.size() << " states, length " << json["length"].get<double>();

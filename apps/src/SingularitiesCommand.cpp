@@ -211,6 +211,24 @@ namespace singularis::apps
             if (vm.count("html") && plotNames.size() != 3)
                 throw fail("--html needs 3 --plot names");
         }
+        // Every output is checked before the computation, and they must be distinct files.
+        std::vector<std::string> targets{vm["out"].as<std::string>()};
+        if (vm.count("points"))
+            targets.push_back(vm["points"].as<std::string>());
+        if (vm.count("svg"))
+        {
+            targets.push_back(vm["svg"].as<std::string>());
+            if (plotNames.size() == 3)
+                targets.push_back(vm.count("html") ? vm["html"].as<std::string>()
+                                                   : std::filesystem::path(vm["svg"].as<std::string>()).replace_extension(".html").string());
+        }
+        for (std::size_t i = 0; i < targets.size(); ++i)
+        {
+            checkWritable(targets[i]);
+            for (std::size_t j = 0; j < i; ++j)
+                if (std::filesystem::weakly_canonical(targets[i]) == std::filesystem::weakly_canonical(targets[j]))
+                    throw fail("the output files must differ, but '" + targets[i] + "' is given twice");
+        }
 
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         mechanisms::requireIndependentEquations(file, mechanisms::checkMobility(file),
@@ -297,8 +315,7 @@ namespace singularis::apps
                 outputs.emplace_back(htmlPath, portraitHtml(portrait));
             }
         }
-        for (const auto &[path, content] : outputs)
-            writeAtomically(path, content);
+        writeAllAtomically(outputs);
 
         const solver::SolverStats &st = boxes.stats;
         if (!quiet)

@@ -223,6 +223,11 @@ TEST(SingularitiesCli, BadFlagsExitWithCode2AndWriteNothing)
         {singularis::test::modelPath("sinusoid") + " --set inverse --sigma 0.1" + out,
          "inverse singularities need outputs: the file has none"},
         {dir + "/missing.yaml --set forward --sigma 0.1" + out, "missing.yaml"},
+        // Outputs are checked before the computation, and all are written or none.
+        {kSlider + " --set forward --sigma 0.1" + out + " --points /nonexistent/p.json", "cannot write '/nonexistent/p.json'"},
+        {kSlider + " --set forward --sigma 0.1" + out + " --points " + dir + "/b.json", "the output files must differ"},
+        {kSlider + " --set forward --sigma 0.1 --fix yA=1,yA=2" + out, "'yA' is given twice"},
+        {dir + " --set forward --sigma 0.1" + out, "is a directory"},
     };
     for (const Case &c : cases)
     {
