@@ -75,8 +75,13 @@ namespace singularis::apps
         std::cout << out.dump(2) << std::endl;
         if (!c.converged)
         {
-            std::cerr << "singularis: Newton did not converge (residual " << c.residual
-                      << "); try another --seed or check that the inputs are reachable\n";
+            if (c.residual <= 1e-9)
+                std::cerr << "singularis: Newton solved the equations only with a given angle at its value + pi "
+                             "(residual "
+                          << c.residual << "): the inputs are not reachable from this seed, or not at all\n";
+            else
+                std::cerr << "singularis: Newton did not converge (residual " << c.residual
+                          << "); try another --seed or check that the inputs are reachable\n";
             return 1;
         }
         return 0;
