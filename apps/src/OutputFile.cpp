@@ -1,6 +1,5 @@
 #include "OutputFile.h"
 
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,84 +12,57 @@ namespace singularis::apps
 {
     void writeAtomically(const std::string &path, const std::string &content)
     {
-        std::error_code status;
-        if (std::filesystem::exists(path, status) && !std::filesystem::is_regular_file(path, status))
-        {
-            // A device, a pipe or a directory is written into (or refused), never renamed over.
-            std::ofstream out(path, std::ios::binary);
-            out << content;
-            out.flush();
-            if (!out)
-                throw UsageError{"cannot write '" + path + "'"};
-            return;
-        }
-        const std::string temporary = path + ".tmp." + std::to_string(getpid());
-        {
-            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-            out << content;
-            out.flush();
-            if (!out)
-            {
-                std::error_code ignored;
-                std::filesystem::remove(temporary, ignored);
-                throw UsageError{"cannot write '" + path + "'"};
-            }
-        }
-        std::error_code error;
-        std::filesystem::rename(temporary, path, error);
-        if (error)
-        {
-            std::error_code ignored;
-            std::filesystem::remove(temporary, ignored);
-            throw UsageError{"cannot write '" + path + "': " + error.message()};
-        }
+        writeAllAtomically({{path, content}});
     }
 
     void writeAllAtomically(const std::vector<std::pair<std::string, std::string>> &outputs)
     {
-        std::vector<std::string> temporaries;
+        const auto write = [](const std::string &file, const std::string &content, std::ios::openmode mode) {
+            std::ofstream out(file, mode);
+            out << content;
+            out.flush();
+            return static_cast<bool>(out);
+        };
+        std::vector<std::string> temporaries;  // "" for a device or a pipe: written into, never renamed over
         const auto removeAll = [&temporaries] {
             for (const auto &t : temporaries)
             {
                 std::error_code ignored;
-                std::filesystem::remove(t, ignored);
+                if (!t.empty())
+                    std::filesystem::remove(t, ignored);
             }
         };
-        std::vector<std::pair<std::string, std::string>> direct;  // devices and pipes, written last
         for (const auto &[path, content] : outputs)
         {
             std::error_code status;
-            if (std::filesystem::exists(path, status) && !std::filesystem::is_regular_file(path, status))
-            {
-                direct.emplace_back(path, content);
-                continue;
-            }
-            const std::string temporary = path + ".tmp." + std::to_string(getpid());
-            temporaries.push_back(temporary);
-            std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-            out << content;
-            out.flush();
-            if (!out)
+            const bool special = std::filesystem::exists(path, status) && !std::filesystem::is_regular_file(path, status);
+            temporaries.push_back(special ? std::string() : path + ".tmp." + std::to_string(getpid()));
+            if (!special && !write(temporaries.back(), content, std::ios::binary | std::ios::trunc))
             {
                 removeAll();
                 throw UsageError{"cannot write '" + path + "'"};
             }
         }
-        std::size_t next = 0;
-        for (const auto &[path, content] : outputs)
+        for (std::size_t k = 0; k < outputs.size(); ++k)
         {
-            if (std::any_of(direct.begin(), direct.end(), [&](const auto &d) { return d.first == path; }))
+            const std::string &path = outputs[k].first;
+            if (temporaries[k].empty())
+            {
+                if (!write(path, outputs[k].second, std::ios::binary))
+                {
+                    removeAll();
+                    throw UsageError{"cannot write '" + path + "'"};
+                }
                 continue;
+            }
             std::error_code error;
-            std::filesystem::rename(temporaries[next++], path, error);
+            std::filesystem::rename(temporaries[k], path, error);
             if (error)
             {
                 removeAll();
                 throw UsageError{"cannot write '" + path + "': " + error.message()};
             }
         }
-        for (const auto &[path, content] : direct)
-            writeAtomically(path, content);
     }
 
     void checkWritable(const std::string &path)
