@@ -138,32 +138,12 @@ namespace singularis::mechanisms
     }
 
     bool Formulation::onFixedBranch(const std::map<std::string, double> &values,
-                                    const Eigen::Ref<const Eigen::VectorXd> &q, double tolerance) const
+                                    const Eigen::Ref<const Eigen::VectorXd> &q) const
     {
-        double orientation[3] = {0.0, 0.0, 0.0};
-        bool orientationGiven = false;
-        for (const auto &[coordinateName, target] : values)
-        {
-            const int index = coordinateIndex(coordinateName);
-            if (index < 0)
-                throw std::invalid_argument("unknown coordinate '" + coordinateName + "'");
-            const NamedCoordinate &c = coordinates_[index];
-            if (c.type == NamedCoordinate::Type::Angle &&
-                !(std::abs(std::remainder(coordinateValue(index, q) - target, 2.0 * M_PI)) <= tolerance))
+        for (const solver::Expression &g : fixingBranches(values))
+            if (!(g.evaluate(q.data()) >= 0.0))
                 return false;
-            if (c.type == NamedCoordinate::Type::Orientation)
-            {
-                orientation[c.orientationComponent] = target;
-                orientationGiven = true;
-            }
-        }
-        if (!orientationGiven)
-            return true;
-        Eigen::Matrix3d R;
-        for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j)
-                R(i, j) = outputRotation_[i][j].evaluate(q.data());
-        return (R - tiltTorsionRotation(orientation[0], orientation[1], orientation[2])).cwiseAbs().maxCoeff() <= tolerance;
+        return true;
     }
 
     std::vector<solver::Expression> Formulation::fixingEquations(const std::map<std::string, double> &values) const

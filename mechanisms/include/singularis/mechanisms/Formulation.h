@@ -120,12 +120,9 @@ namespace singularis::mechanisms
             enumerating every solution (a slice of a singularity set) does not return θ* + π too. */
         std::vector<solver::Expression> fixingBranches(const std::map<std::string, double> &values) const;
 
-        /** The angles among `values` (and a spatial orientation, as a rotation) take their values
-            at q within `tolerance`, not the other root θ* + π (or a half-turn) of the fixing
-            equations. Value coordinates are not tested: their fixing equations are exact. Throws
-            std::invalid_argument for unknown names. */
-        bool onFixedBranch(const std::map<std::string, double> &values, const Eigen::Ref<const Eigen::VectorXd> &q,
-                           double tolerance = 1e-6) const;
+        /** At a point q where fixingEquations(values) hold: q is on the branch asked for, every
+            fixingBranches(values) inequality holds (an angle θ*, not θ* + π; no half-turn). */
+        bool onFixedBranch(const std::map<std::string, double> &values, const Eigen::Ref<const Eigen::VectorXd> &q) const;
 
         /** A point of the variable box built from named coordinates (missing ones take a default),
             used to start Newton; not on C in general. */
