@@ -37,7 +37,7 @@ namespace singularis::apps
             checkFilePlanner(file, problem);
         const std::string plannerName = plannerOption.value_or(problem.planner);
         const double timeLimit = timeOption.value_or(problem.timeLimit);
-        const std::string registered = plannerName.rfind("ompl:", 0) == 0 ? plannerName.substr(5) : plannerName;
+        const std::string registered = registeredPlannerName(plannerName);
         const plugins::PluginRegistry registry = plugins::builtinPlugins();
         if (const std::string message = unknownPlannerMessage(plannerName); !message.empty())
             throw UsageError{message};

@@ -76,6 +76,17 @@ namespace singularis::apps
             throw UsageError{"cannot write '" + path + "': no writable folder '" + folder.string() + "'"};
     }
 
+    void checkOutputs(const std::vector<std::string> &paths)
+    {
+        for (std::size_t i = 0; i < paths.size(); ++i)
+        {
+            checkWritable(paths[i]);
+            for (std::size_t j = 0; j < i; ++j)
+                if (std::filesystem::weakly_canonical(paths[i]) == std::filesystem::weakly_canonical(paths[j]))
+                    throw UsageError{"the output files must differ, but '" + paths[i] + "' is given twice"};
+        }
+    }
+
     nlohmann::json jsonNumber(double v)
     {
         return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);

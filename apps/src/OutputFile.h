@@ -20,6 +20,9 @@ namespace singularis::apps
         is missing or not writable, or it is a folder itself. */
     void checkWritable(const std::string &path);
 
+    /** checkWritable() for each of a run's outputs, which must also be different files. */
+    void checkOutputs(const std::vector<std::string> &paths);
+
     /** A JSON number, or null when `v` is not finite (JSON has no NaN or infinity). */
     nlohmann::json jsonNumber(double v);
 }

@@ -311,11 +311,15 @@ namespace singularis::apps
         return atlasPlanner ? atlasPlanner->atlas() : nullptr;
     }
 
+    std::string registeredPlannerName(const std::string &name)
+    {
+        return name.rfind("ompl:", 0) == 0 ? name.substr(5) : name;
+    }
+
     std::string unknownPlannerMessage(const std::string &name)
     {
-        const std::string registered = name.rfind("ompl:", 0) == 0 ? name.substr(5) : name;
         const plugins::PluginRegistry registry = plugins::builtinPlugins();
-        if (registry.planners().has(registered))
+        if (registry.planners().has(registeredPlannerName(name)))
             return {};
         std::string known;
         for (const auto &n : registry.planners().names())
@@ -333,7 +337,7 @@ namespace singularis::apps
     PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
                        const std::atomic<bool> *interrupt)
     {
-        const std::string registered = plannerName.rfind("ompl:", 0) == 0 ? plannerName.substr(5) : plannerName;
+        const std::string registered = registeredPlannerName(plannerName);
         const plugins::PluginRegistry registry = plugins::builtinPlugins();
         if (const std::string message = unknownPlannerMessage(plannerName); !message.empty())
             throw UsageError{message};
@@ -402,14 +406,10 @@ namespace singularis::apps
         if (vm.count("time-limit") && !(vm["time-limit"].as<double>() > 0.0))
             throw UsageError{std::string("--time-limit must be positive\n") + usage};
 
-        checkWritable(vm["out"].as<std::string>());  // before planning, not after
+        std::vector<std::string> targets{vm["out"].as<std::string>()};  // checked before planning, not after
         if (vm.count("svg"))
-        {
-            checkWritable(vm["svg"].as<std::string>());
-            if (std::filesystem::weakly_canonical(vm["svg"].as<std::string>()) ==
-                std::filesystem::weakly_canonical(vm["out"].as<std::string>()))
-                throw UsageError{std::string("--out and --svg must name different files\n") + usage};
-        }
+            targets.push_back(vm["svg"].as<std::string>());
+        checkOutputs(targets);
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::RNG::setSeed(vm["seed"].as<unsigned>());  // before any planner draws a number
         if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))

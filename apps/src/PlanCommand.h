@@ -44,6 +44,9 @@ namespace singularis::apps
     /** Runs `plannerName` (`atlas_astar`, `atlas_gbf` or `ompl:NAME`, from the plugin registry) on
         the problem for at most `timeLimit` seconds, or until `*interrupt` is raised, with progress
         on stderr. Throws UsageError for an unknown planner. */
+    /** The plugin name of a planner given as a plugin name or as ompl:NAME. */
+    std::string registeredPlannerName(const std::string &name);
+
     /** "unknown planner 'P' (known: ...)" when `name` (a plugin name, or ompl:NAME) is not
         registered; empty otherwise. */
     std::string unknownPlannerMessage(const std::string &name);

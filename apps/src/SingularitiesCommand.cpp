@@ -222,13 +222,7 @@ namespace singularis::apps
                 targets.push_back(vm.count("html") ? vm["html"].as<std::string>()
                                                    : std::filesystem::path(vm["svg"].as<std::string>()).replace_extension(".html").string());
         }
-        for (std::size_t i = 0; i < targets.size(); ++i)
-        {
-            checkWritable(targets[i]);
-            for (std::size_t j = 0; j < i; ++j)
-                if (std::filesystem::weakly_canonical(targets[i]) == std::filesystem::weakly_canonical(targets[j]))
-                    throw fail("the output files must differ, but '" + targets[i] + "' is given twice");
-        }
+        checkOutputs(targets);
 
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         mechanisms::requireIndependentEquations(file, mechanisms::checkMobility(file),
