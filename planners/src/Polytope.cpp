@@ -8,11 +8,10 @@ namespace singularis::planners
 {
     namespace
     {
-        template <typename A, typename B>
-        int commonFaces(const A &a, const B &b)
+        int commonFaces(const int *i, const int *iEnd, const int *j, const int *jEnd)
         {
             int count = 0;
-            for (auto i = a.begin(), j = b.begin(); i != a.end() && j != b.end();)
+            while (i != iEnd && j != jEnd)
             {
                 if (*i < *j)
                     ++i;
@@ -41,27 +40,35 @@ namespace singularis::planners
         constexpr int kAllPairs = 16;
     }
 
-    Polytope::Polytope(int dimension, double halfSide) : dimension_(dimension), halfSide_(halfSide)
+    Polytope::Polytope(int dimension, double halfSide)
+      : dimension_(dimension), stride_(dimension + (dimension & 1)), halfSide_(halfSide)
     {
         if (dimension < 1 || dimension > kMaxDimension)
             throw std::invalid_argument("chart domains need a manifold dimension between 1 and " +
                                         std::to_string(kMaxDimension));
         const int count = 1 << dimension;
         // Room for the first cuts without reallocation: a chart has about 2n neighbours.
-        vertices_.reserve(2 * static_cast<std::size_t>(count));
+        const std::size_t room = 2 * static_cast<std::size_t>(count);
+        points_.reserve(room * stride());
+        faces_.reserve(room * static_cast<std::size_t>(dimension + 1));
+        faceBegin_.reserve(room + 1);
+        blocked_.reserve(room);
         edges_.reserve(2 * static_cast<std::size_t>(count * dimension / 2));
-        cuts_.reserve(2 * static_cast<std::size_t>(dimension) + 2);
-        vertices_.resize(count);
+        normals_.reserve((2 * static_cast<std::size_t>(dimension) + 2) * stride());
+        offsets_.reserve(2 * static_cast<std::size_t>(dimension) + 2);
+        points_.assign(static_cast<std::size_t>(count) * stride(), 0.0);
+        blocked_.assign(static_cast<std::size_t>(count), 0);
+        faceBegin_.push_back(0);
         for (int mask = 0; mask < count; ++mask)
         {
-            Vertex &v = vertices_[mask];
-            v.point.resize(dimension);
+            double *point = points_.data() + static_cast<std::size_t>(mask) * stride();
             for (int i = 0; i < dimension; ++i)
             {
                 const bool upper = (mask >> i) & 1;
-                v.point[i] = upper ? halfSide : -halfSide;
-                v.faces.push_back(2 * i + (upper ? 0 : 1));
+                point[i] = upper ? halfSide : -halfSide;
+                faces_.push_back(2 * i + (upper ? 0 : 1));
             }
+            faceBegin_.push_back(static_cast<int>(faces_.size()));
             for (int i = 0; i < dimension; ++i)
                 if (!((mask >> i) & 1))
                     edges_.emplace_back(mask, mask | (1 << i));
@@ -77,23 +84,27 @@ namespace singularis::planners
     bool Polytope::cut(const Eigen::Ref<const Eigen::VectorXd> &a, double beta, Workspace &ws)
     {
         const double tolerance = 1e-10 * std::max(1.0, a.norm() * halfSide_);
-        const std::size_t count = vertices_.size();
+        const std::size_t count = vertexCount(), step = stride();
         ws.distance.resize(count);
         bool anyOut = false;
         for (std::size_t i = 0; i < count; ++i)
         {
-            ws.distance[i] = a.dot(vertices_[i].point) - beta;
+            ws.distance[i] = a.dot(vertex(i)) - beta;
             anyOut = anyOut || ws.distance[i] > tolerance;
         }
         if (!anyOut)
             return false;  // redundant: most cuts of a well-covered chart are
 
-        const int face = 2 * dimension_ + static_cast<int>(cuts_.size());
-        cuts_.push_back({a, beta});
+        const int face = 2 * dimension_ + static_cast<int>(offsets_.size());
+        normals_.resize(normals_.size() + step, 0.0);
+        Eigen::Map<Eigen::VectorXd>(normals_.data() + normals_.size() - step, dimension_) = a;
+        offsets_.push_back(beta);
         const std::vector<double> &d = ws.distance;
 
         // New vertices where edges cross the hyperplane, with the kept end of their edge.
-        ws.created.clear();
+        ws.createdPoints.clear();
+        ws.createdFaces.clear();
+        ws.createdFaceEnd.clear();
         ws.onFace.clear();  // first: the kept end of each created vertex's edge
         for (const auto &[u, w] : edges_)
         {
@@ -101,17 +112,23 @@ namespace singularis::planners
             if (!((uIn && d[w] > tolerance) || (wIn && d[u] > tolerance)))
                 continue;
             const int in = uIn ? u : w, out = uIn ? w : u;
-            Vertex v;
-            v.point = vertices_[in].point + (d[in] / (d[in] - d[out])) * (vertices_[out].point - vertices_[in].point);
-            std::set_intersection(vertices_[in].faces.begin(), vertices_[in].faces.end(), vertices_[out].faces.begin(),
-                                  vertices_[out].faces.end(), std::back_inserter(v.faces));
-            v.faces.push_back(face);  // face ids grow: the list stays sorted
-            ws.created.push_back(std::move(v));
+            ws.createdPoints.resize(ws.createdPoints.size() + step, 0.0);
+            Eigen::Map<Eigen::VectorXd>(ws.createdPoints.data() + ws.createdPoints.size() - step, dimension_) =
+                vertex(in) + (d[in] / (d[in] - d[out])) * (vertex(out) - vertex(in));
+            // The faces the edge's ends share (n − 1 unless degenerate), and the new one.
+            std::set_intersection(facesBegin(in), facesEnd(in), facesBegin(out), facesEnd(out),
+                                  std::back_inserter(ws.createdFaces));
+            ws.createdFaces.push_back(face);  // face ids grow: the list stays sorted
+            ws.createdFaceEnd.push_back(static_cast<int>(ws.createdFaces.size()));
             ws.onFace.push_back(in);
         }
 
-        // Drop the vertices outside, renumbering in place; the created ones follow.
+        // Drop the vertices outside, renumbering in place; the created ones follow. Old vertices
+        // on the hyperplane join the new face.
         ws.index.assign(count, -1);
+        ws.faces.clear();
+        ws.faceBegin.clear();
+        ws.faceBegin.push_back(0);
         std::size_t kept = 0;
         for (std::size_t i = 0; i < count; ++i)
         {
@@ -119,30 +136,41 @@ namespace singularis::planners
                 continue;
             ws.index[i] = static_cast<int>(kept);
             if (kept != i)
-                vertices_[kept] = std::move(vertices_[i]);
+            {
+                std::copy_n(points_.data() + i * step, step, points_.data() + kept * step);
+                blocked_[kept] = blocked_[i];
+            }
+            ws.faces.insert(ws.faces.end(), facesBegin(i), facesEnd(i));
+            if (d[i] >= -tolerance)
+                ws.faces.push_back(face);
+            ws.faceBegin.push_back(static_cast<int>(ws.faces.size()));
             ++kept;
         }
-        vertices_.resize(kept);
         std::size_t keptEdges = 0;
         for (const auto &[u, w] : edges_)
             if (ws.index[u] >= 0 && ws.index[w] >= 0)
                 edges_[keptEdges++] = {ws.index[u], ws.index[w]};
         edges_.resize(keptEdges);
         const std::size_t oldEdges = keptEdges;
-        for (std::size_t k = 0; k < ws.created.size(); ++k)
-        {
-            edges_.emplace_back(ws.index[ws.onFace[k]], static_cast<int>(vertices_.size()));
-            ws.onFace[k] = static_cast<int>(vertices_.size());
-            vertices_.push_back(std::move(ws.created[k]));
-        }
-        // Old vertices on the hyperplane join the new face.
         const std::size_t created = ws.onFace.size();
+        points_.resize(kept * step);
+        points_.insert(points_.end(), ws.createdPoints.begin(), ws.createdPoints.end());
+        blocked_.resize(kept);
+        blocked_.resize(kept + created, 0);
+        for (std::size_t k = 0; k < created; ++k)
+        {
+            edges_.emplace_back(ws.index[static_cast<std::size_t>(ws.onFace[k])], static_cast<int>(kept + k));
+            ws.onFace[k] = static_cast<int>(kept + k);
+        }
+        faces_.assign(ws.faces.begin(), ws.faces.end());
+        faces_.insert(faces_.end(), ws.createdFaces.begin(), ws.createdFaces.end());
+        faceBegin_.assign(ws.faceBegin.begin(), ws.faceBegin.end());
+        const int keptFaces = faceBegin_.back();
+        for (const int end : ws.createdFaceEnd)
+            faceBegin_.push_back(keptFaces + end);
         for (std::size_t i = 0; i < count; ++i)
             if (ws.index[i] >= 0 && d[i] >= -tolerance)
-            {
-                vertices_[ws.index[i]].faces.push_back(face);
                 ws.onFace.push_back(ws.index[i]);
-            }
 
         // Vertices on the new face are joined when they share n − 1 faces (an edge of the face);
         // two old ones keep the edge they may already have.
@@ -202,8 +230,9 @@ namespace singularis::planners
             const int pick = n - 2;
             for (int pos = 0; pos < m; ++pos)
             {
-                const auto &faces = vertices_[static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)])].faces;
-                const int others = static_cast<int>(faces.size()) - 1;  // the last face is the new one
+                const auto vertex = static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)]);
+                const int *faces = facesBegin(vertex);
+                const int others = static_cast<int>(facesEnd(vertex) - faces) - 1;  // the last face is the new one
                 if (others > kMaxHashedFaces)
                 {
                     for (int q = 0; q < m; ++q)
@@ -220,7 +249,7 @@ namespace singularis::planners
                 {
                     std::uint64_t hash = 0;
                     for (const int c : ws.chosen)
-                        hash = mix(hash, faces[static_cast<std::size_t>(c)]);
+                        hash = mix(hash, faces[c]);
                     insert(hash, pos);
                     int k = pick - 1;
                     while (k >= 0 && ws.chosen[static_cast<std::size_t>(k)] == others - pick + k)
@@ -241,7 +270,7 @@ namespace singularis::planners
         ws.faceEdges.clear();
         if (ws.onFace.size() >= created + 2)
         {
-            ws.oldOnFace.assign(vertices_.size(), 0);
+            ws.oldOnFace.assign(vertexCount(), 0);
             for (std::size_t i = created; i < ws.onFace.size(); ++i)
                 ws.oldOnFace[static_cast<std::size_t>(ws.onFace[i])] = 1;
             for (std::size_t e = 0; e < oldEdges; ++e)
@@ -257,7 +286,8 @@ namespace singularis::planners
         for (const auto &[i, j] : ws.pairs)
         {
             const int u = ws.onFace[static_cast<std::size_t>(i)], w = ws.onFace[static_cast<std::size_t>(j)];
-            if (commonFaces(vertices_[static_cast<std::size_t>(u)].faces, vertices_[static_cast<std::size_t>(w)].faces) < n - 1)
+            const auto uu = static_cast<std::size_t>(u), ww = static_cast<std::size_t>(w);
+            if (commonFaces(facesBegin(uu), facesEnd(uu), facesBegin(ww), facesEnd(ww)) < n - 1)
                 continue;
             const bool known = static_cast<std::size_t>(i) >= created &&
                                std::binary_search(ws.faceEdges.begin(), ws.faceEdges.end(), std::make_pair(std::min(u, w), std::max(u, w)));
@@ -270,8 +300,8 @@ namespace singularis::planners
     {
         if (s.lpNorm<Eigen::Infinity>() > halfSide_ + tolerance)
             return false;
-        for (const HalfSpace &h : cuts_)
-            if (h.normal.dot(s) > h.offset + tolerance)
+        for (std::size_t k = 0; k < offsets_.size(); ++k)
+            if (normal(k).dot(s) > offsets_[k] + tolerance)
                 return false;
         return true;
     }
@@ -280,14 +310,13 @@ namespace singularis::planners
     {
         const double r2 = r * r * (1.0 + 1e-9);
         const int cubeFaces = 2 * dimension_;
-        for (std::size_t i = 0; i < vertices_.size(); ++i)
+        for (std::size_t i = 0; i < vertexCount(); ++i)
         {
-            const Vertex &v = vertices_[i];
             // A corner of the cube no cut has reached counts as outside: for n ≥ 2 it lies at
             // r√n anyway, for n = 1 the cube [−r, r] is the ball itself and its ends must still
             // be expanded.
-            const bool corner = std::all_of(v.faces.begin(), v.faces.end(), [&](int f) { return f < cubeFaces; });
-            if (!v.blocked && (corner || v.point.squaredNorm() > r2))
+            const bool corner = std::all_of(facesBegin(i), facesEnd(i), [&](int f) { return f < cubeFaces; });
+            if (!blocked_[i] && (corner || vertex(i).squaredNorm() > r2))
                 return static_cast<int>(i);
         }
         return -1;

@@ -1,5 +1,6 @@
 // The chart domain P_i of Sect. 5.3 (vertex enumeration as in the CuikSuite).
 #include <functional>
+#include <set>
 #include <random>
 
 #include <Eigen/LU>
@@ -32,6 +33,44 @@ namespace
             }
             EXPECT_GE(tight, n) << "vertex " << i << " is not a vertex";
         }
+    }
+
+    /** Every point where n of the constraints a·s ≤ β (independent ones) are tight and all hold. */
+    std::vector<Eigen::VectorXd> bruteForceVertices(const std::vector<std::pair<Eigen::VectorXd, double>> &all, int n)
+    {
+        std::vector<Eigen::VectorXd> brute;
+        std::vector<int> pick(n);
+        std::function<void(int, int)> choose = [&](int depth, int from) {
+            if (depth == n)
+            {
+                Eigen::MatrixXd A(n, n);
+                Eigen::VectorXd b(n);
+                for (int i = 0; i < n; ++i)
+                {
+                    A.row(i) = all[pick[i]].first.transpose();
+                    b[i] = all[pick[i]].second;
+                }
+                const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
+                if (lu.rank() < n)
+                    return;
+                const Eigen::VectorXd v = lu.solve(b);
+                for (const auto &[a, beta] : all)
+                    if (a.dot(v) > beta + 1e-9)
+                        return;
+                for (const auto &w : brute)
+                    if ((w - v).norm() < 1e-9)
+                        return;
+                brute.push_back(v);
+                return;
+            }
+            for (int i = from; i < static_cast<int>(all.size()); ++i)
+            {
+                pick[depth] = i;
+                choose(depth + 1, i + 1);
+            }
+        };
+        choose(0, 0);
+        return brute;
     }
 }
 
@@ -85,38 +124,7 @@ TEST(Polytope, RandomCutsGiveExactlyTheVerticesOfBruteForceEnumeration)
             p.cut(c, 0.5 * c.squaredNorm());
         }
         expectConsistent(p, cuts, 1.0);
-        std::vector<Eigen::VectorXd> brute;
-        std::vector<int> pick(n);
-        std::function<void(int, int)> choose = [&](int depth, int from) {
-            if (depth == n)
-            {
-                Eigen::MatrixXd A(n, n);
-                Eigen::VectorXd b(n);
-                for (int i = 0; i < n; ++i)
-                {
-                    A.row(i) = all[pick[i]].first.transpose();
-                    b[i] = all[pick[i]].second;
-                }
-                const Eigen::FullPivLU<Eigen::MatrixXd> lu(A);
-                if (lu.rank() < n)
-                    return;
-                const Eigen::VectorXd v = lu.solve(b);
-                for (const auto &[a, beta] : all)
-                    if (a.dot(v) > beta + 1e-9)
-                        return;
-                for (const auto &w : brute)
-                    if ((w - v).norm() < 1e-9)
-                        return;
-                brute.push_back(v);
-                return;
-            }
-            for (int i = from; i < static_cast<int>(all.size()); ++i)
-            {
-                pick[depth] = i;
-                choose(depth + 1, i + 1);
-            }
-        };
-        choose(0, 0);
+        const std::vector<Eigen::VectorXd> brute = bruteForceVertices(all, n);
         EXPECT_EQ(p.vertexCount(), brute.size()) << "n = " << n;
         for (const auto &v : brute)
         {
@@ -189,4 +197,60 @@ TEST(Polytope, TheEndsOfAOneDimensionalDomainAreOpenUntilCut)
     EXPECT_DOUBLE_EQ(p.vertex(static_cast<std::size_t>(second))[0], -side);
     ASSERT_TRUE(p.cut(Eigen::VectorXd::Constant(1, -0.9 * side), 0.5 * 0.81));
     EXPECT_EQ(p.exteriorVertex(1.0), -1);
+}
+
+TEST(Polytope, CutsThroughVerticesKeepThemWithTheirExtraFaceAndTheirBlock)
+{
+    // x + y + z ≤ 1 cuts off (1, 1, 1) and passes through its three neighbours, which then lie
+    // on four faces; the next cut crosses edges between such vertices.
+    Polytope p(3, 1.0);
+    std::vector<std::pair<Eigen::VectorXd, double>> all;
+    for (int i = 0; i < 3; ++i)
+        for (const double sign : {1.0, -1.0})
+            all.emplace_back(sign * Eigen::VectorXd::Unit(3, i), 1.0);
+    const Eigen::Vector3d kept(-1.0, -1.0, 1.0);  // renumbered by the second cut
+    std::size_t corner = p.vertexCount();
+    for (std::size_t i = 0; i < p.vertexCount(); ++i)
+        if ((p.vertex(i) - kept).norm() < 1e-12)
+            corner = i;
+    ASSERT_LT(corner, p.vertexCount());
+    p.block(corner);
+    const std::vector<std::pair<Eigen::VectorXd, double>> cuts{{Eigen::Vector3d(1.0, 1.0, 1.0), 1.0},
+                                                                {Eigen::Vector3d(1.0, 0.0, 0.0), 0.5}};
+    for (const auto &[a, beta] : cuts)
+    {
+        EXPECT_TRUE(p.cut(a, beta));
+        all.emplace_back(a, beta);
+        const std::vector<Eigen::VectorXd> brute = bruteForceVertices(all, 3);
+        EXPECT_EQ(p.vertexCount(), brute.size());
+        for (const auto &v : brute)
+        {
+            bool found = false;
+            for (std::size_t i = 0; i < p.vertexCount(); ++i)
+                found = found || (p.vertex(i) - v).norm() < 1e-9;
+            EXPECT_TRUE(found) << "missing vertex " << v.transpose();
+        }
+        // Edges join vertices with two common tight constraints; none is doubled.
+        std::set<std::pair<int, int>> seen;
+        for (const auto &[u, w] : p.edges())
+        {
+            EXPECT_TRUE(seen.insert({std::min(u, w), std::max(u, w)}).second) << "edge " << u << "-" << w << " twice";
+            int common = 0;
+            for (const auto &[a2, beta2] : all)
+                common += std::abs(a2.dot(p.vertex(u)) - beta2) < 1e-9 && std::abs(a2.dot(p.vertex(w)) - beta2) < 1e-9;
+            EXPECT_GE(common, 2) << "edge " << u << "-" << w;
+        }
+        // The blocked corner is kept, and still blocked, wherever it moved.
+        std::size_t blocked = 0;
+        for (std::size_t i = 0; i < p.vertexCount(); ++i)
+            if (p.blocked(i))
+            {
+                ++blocked;
+                EXPECT_LT((p.vertex(i) - kept).norm(), 1e-12);
+            }
+        EXPECT_EQ(blocked, 1u);
+    }
+    // After both cuts: the four vertices with x = −1 and the five of the section x = 0.5, the
+    // square |y|, |z| ≤ 1 cut by y + z ≤ 0.5.
+    EXPECT_EQ(p.vertexCount(), 4u + 5u);
 }

@@ -5,7 +5,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <boost/container/small_vector.hpp>
 
 namespace singularis::planners
 {
@@ -17,36 +16,28 @@ namespace singularis::planners
         two vertices on the hyperplane when they share n − 1 faces (found by hashing the (n − 1)-
         face subsets of each, so a cut costs O(V + E) and not O(V²·E), which in 6-D, with
         thousands of vertices, had been nearly all of the planning time). n is small (at most
-        kMaxDimension), so points and face lists live inside the vertices, without heap memory.
-        A vertex from which expansion failed can be marked blocked so that it no longer keeps the
-        chart open. */
+        kMaxDimension). The vertices' coordinates and face lists are kept in flat arrays, a few
+        hundred bytes for a planar chart, so that an atlas of thousands of charts touches little
+        memory. A vertex from which expansion failed can be marked blocked so that it no longer
+        keeps the chart open. */
     class Polytope
     {
     public:
         static constexpr int kMaxDimension = 8;
-        using Point = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kMaxDimension, 1>;
+        /** A vertex, viewed in place (valid until the next cut). */
+        using Point = Eigen::Map<const Eigen::VectorXd, Eigen::Aligned16>;
 
-    private:
-        struct Vertex
-        {
-            Point point;
-            boost::container::small_vector<int, kMaxDimension> faces;  ///< sorted ids of its faces
-            bool blocked = false;
-        };
-        struct HalfSpace
-        {
-            Point normal;
-            double offset;
-        };
-
-    public:
         /** Scratch memory of cut(), reused across calls and polytopes. */
         struct Workspace
         {
             std::vector<double> distance;
             std::vector<int> index;
             std::vector<int> onFace;
-            std::vector<Vertex> created;
+            std::vector<double> createdPoints;  ///< the new vertices, stride() apart
+            std::vector<int> createdFaces;      ///< their faces, one list after another
+            std::vector<int> createdFaceEnd;    ///< where each list ends in createdFaces
+            std::vector<int> faces;             ///< the face lists being rebuilt
+            std::vector<int> faceBegin;
             std::vector<std::pair<std::uint64_t, int>> table;  ///< (hash of n − 2 faces, position in onFace); -1: empty
             std::vector<std::pair<int, int>> pairs;           ///< candidate edges, positions in onFace
             std::vector<std::pair<int, int>> faceEdges;       ///< old edges between old vertices on the face
@@ -64,19 +55,19 @@ namespace singularis::planners
         }
         std::size_t vertexCount() const
         {
-            return vertices_.size();
+            return blocked_.size();
         }
-        const Point &vertex(std::size_t i) const
+        Point vertex(std::size_t i) const
         {
-            return vertices_[i].point;
+            return Point(points_.data() + i * static_cast<std::size_t>(stride_), dimension_);
         }
         bool blocked(std::size_t i) const
         {
-            return vertices_[i].blocked;
+            return blocked_[i] != 0;
         }
         void block(std::size_t i)
         {
-            vertices_[i].blocked = true;
+            blocked_[i] = 1;
         }
         const std::vector<std::pair<int, int>> &edges() const
         {
@@ -97,14 +88,38 @@ namespace singularis::planners
         int exteriorVertex(double r) const;
 
     private:
+        /** Doubles from one vertex (or cut normal) to the next: n rounded up to even, so that every
+            point is 16-byte aligned. */
+        std::size_t stride() const
+        {
+            return static_cast<std::size_t>(stride_);
+        }
+        Point normal(std::size_t k) const
+        {
+            return Point(normals_.data() + k * stride(), dimension_);
+        }
+        const int *facesBegin(std::size_t i) const
+        {
+            return faces_.data() + faceBegin_[i];
+        }
+        const int *facesEnd(std::size_t i) const
+        {
+            return faces_.data() + faceBegin_[i + 1];
+        }
+
         /** Joins the vertices of ws.onFace (the first \e created of them new) that share n − 1
             faces, except old pairs already joined by one of the first \e oldEdges edges. */
         void joinOnFace(std::size_t created, std::size_t oldEdges, Workspace &ws);
 
         int dimension_ = 0;
+        int stride_ = 0;
         double halfSide_ = 0.0;
-        std::vector<Vertex> vertices_;
+        std::vector<double> points_;      ///< the vertices, stride() doubles apart
+        std::vector<int> faces_;          ///< sorted ids of the faces of each vertex, one list after another
+        std::vector<int> faceBegin_;      ///< vertex i's faces are faces_[faceBegin_[i], faceBegin_[i + 1])
+        std::vector<char> blocked_;       ///< per vertex
         std::vector<std::pair<int, int>> edges_;
-        std::vector<HalfSpace> cuts_;  ///< face id 2n + k is cuts_[k]
+        std::vector<double> normals_;     ///< face id 2n + k is {s : normal(k)·s ≤ offsets_[k]}
+        std::vector<double> offsets_;
     };
 }
