@@ -1,6 +1,8 @@
 #include "singularis/planners/Polytope.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
 #include <iterator>
 #include <stdexcept>
 
@@ -124,27 +126,64 @@ namespace singularis::planners
         }
 
         // Drop the vertices outside, renumbering in place; the created ones follow. Old vertices
-        // on the hyperplane join the new face.
+        // on the hyperplane join the new face: their lists grow by one, in place unless one would
+        // grow into the list of the next vertex before enough lists were dropped.
+        bool inPlace = true;
+        std::ptrdiff_t growth = 0;
+        for (std::size_t i = 0; i < count && inPlace; ++i)
+            if (d[i] > tolerance)
+                growth -= faceBegin_[i + 1] - faceBegin_[i];
+            else if (d[i] >= -tolerance)
+            {
+                inPlace = growth < 0;
+                ++growth;
+            }
+        const int *source = faces_.data();
+        if (!inPlace)
+        {
+            const auto gained = std::count_if(d.begin(), d.end(), [&](double e) { return std::abs(e) <= tolerance; });
+            ws.faces.assign(faces_.begin(), faces_.end());
+            faces_.resize(faces_.size() + static_cast<std::size_t>(gained));
+            source = ws.faces.data();
+        }
+        // Runs of kept vertices move with one copy each; a run ends after a vertex on the
+        // hyperplane, whose list gains the new face. faceBegin_ is rewritten behind its reads.
         ws.index.assign(count, -1);
-        ws.faces.clear();
-        ws.faceBegin.clear();
-        ws.faceBegin.push_back(0);
         std::size_t kept = 0;
-        for (std::size_t i = 0; i < count; ++i)
+        int write = 0, begin = faceBegin_[0];
+        for (std::size_t i = 0; i < count;)
         {
             if (d[i] > tolerance)
+            {
+                begin = faceBegin_[++i];
                 continue;
-            ws.index[i] = static_cast<int>(kept);
+            }
+            std::size_t j = i;
+            bool onPlane = false;
+            while (j < count && d[j] <= tolerance && !onPlane)
+                onPlane = d[j++] >= -tolerance;
             if (kept != i)
             {
-                std::copy_n(points_.data() + i * step, step, points_.data() + kept * step);
-                blocked_[kept] = blocked_[i];
+                std::copy(points_.data() + i * step, points_.data() + j * step, points_.data() + kept * step);
+                std::copy(blocked_.begin() + static_cast<std::ptrdiff_t>(i), blocked_.begin() + static_cast<std::ptrdiff_t>(j),
+                          blocked_.begin() + static_cast<std::ptrdiff_t>(kept));
             }
-            ws.faces.insert(ws.faces.end(), facesBegin(i), facesEnd(i));
-            if (d[i] >= -tolerance)
-                ws.faces.push_back(face);
-            ws.faceBegin.push_back(static_cast<int>(ws.faces.size()));
-            ++kept;
+            const int end = faceBegin_[j];
+            if (write != begin || !inPlace)
+                std::copy(source + begin, source + end, faces_.data() + write);  // forward: write < begin
+            const int shift = write - begin;
+            for (std::size_t k = i; k < j; ++k)
+            {
+                ws.index[k] = static_cast<int>(kept + (k - i));
+                faceBegin_[kept + (k - i) + 1] = faceBegin_[k + 1] + shift;
+            }
+            write = end + shift;
+            kept += j - i;
+            if (onPlane)
+                faces_[static_cast<std::size_t>(write++)] = face;
+            faceBegin_[kept] = write;
+            begin = end;
+            i = j;
         }
         std::size_t keptEdges = 0;
         for (const auto &[u, w] : edges_)
@@ -162,12 +201,11 @@ namespace singularis::planners
             edges_.emplace_back(ws.index[static_cast<std::size_t>(ws.onFace[k])], static_cast<int>(kept + k));
             ws.onFace[k] = static_cast<int>(kept + k);
         }
-        faces_.assign(ws.faces.begin(), ws.faces.end());
+        faces_.resize(static_cast<std::size_t>(write));
         faces_.insert(faces_.end(), ws.createdFaces.begin(), ws.createdFaces.end());
-        faceBegin_.assign(ws.faceBegin.begin(), ws.faceBegin.end());
-        const int keptFaces = faceBegin_.back();
-        for (const int end : ws.createdFaceEnd)
-            faceBegin_.push_back(keptFaces + end);
+        faceBegin_.resize(kept + 1);
+        for (const int createdEnd : ws.createdFaceEnd)
+            faceBegin_.push_back(write + createdEnd);
         for (std::size_t i = 0; i < count; ++i)
             if (ws.index[i] >= 0 && d[i] >= -tolerance)
                 ws.onFace.push_back(ws.index[i]);
@@ -195,38 +233,55 @@ namespace singularis::planners
         else
         {
             // Keys with equal hashes are grouped in an open-addressing table (linear probing, no
-            // deletion: all entries of one hash lie in the run that starts at its home slot).
+            // deletion: all entries of one hash lie in the run that starts at its home slot). Its
+            // first `slots` entries are in use; those of earlier calls (another stamp) are empty.
             const std::size_t estimate = static_cast<std::size_t>(m) * static_cast<std::size_t>(n);
             std::size_t slots = 64;
             while (slots < 2 * estimate)
                 slots *= 2;
-            ws.table.assign(slots, {0, -1});
+            const auto restamp = [&ws](std::size_t size) {
+                if (ws.table.size() < size)
+                    ws.table.resize(size, {0, -1, 0});
+                if (++ws.stamp == 0)  // wrapped: no stale entry may carry the new stamp
+                {
+                    std::fill(ws.table.begin(), ws.table.end(), Workspace::Slot{0, -1, 0});
+                    ws.stamp = 1;
+                }
+            };
+            restamp(slots);
             std::size_t used = 0;
+            const auto place = [&ws](std::size_t mask, std::uint64_t hash, int pos) {
+                std::size_t at = static_cast<std::size_t>(hash) & mask;
+                for (; ws.table[at].stamp == ws.stamp; at = (at + 1) & mask)
+                    if (ws.table[at].hash == hash && ws.table[at].pos != pos)
+                        ws.pairs.emplace_back(std::min(pos, ws.table[at].pos), std::max(pos, ws.table[at].pos));
+                ws.table[at] = {hash, pos, ws.stamp};
+            };
             const auto insert = [&](std::uint64_t hash, int pos) {
-                if (2 * (used + 1) > ws.table.size())
+                if (2 * (used + 1) > slots)
                 {
                     // Rehash into a table twice the size (degenerate vertices with many faces).
-                    std::vector<std::pair<std::uint64_t, int>> old;
-                    old.swap(ws.table);
-                    ws.table.assign(2 * old.size(), {0, -1});
-                    const std::size_t mask = ws.table.size() - 1;
-                    for (const auto &entry : old)
-                        if (entry.second >= 0)
-                        {
-                            std::size_t at = static_cast<std::size_t>(entry.first) & mask;
-                            while (ws.table[at].second >= 0)
-                                at = (at + 1) & mask;
-                            ws.table[at] = entry;
-                        }
+                    ws.rehashed.clear();
+                    for (std::size_t k = 0; k < slots; ++k)
+                        if (ws.table[k].stamp == ws.stamp)
+                            ws.rehashed.push_back(ws.table[k]);
+                    slots *= 2;
+                    restamp(slots);
+                    for (const Workspace::Slot &entry : ws.rehashed)
+                    {
+                        std::size_t at = static_cast<std::size_t>(entry.hash) & (slots - 1);
+                        while (ws.table[at].stamp == ws.stamp)
+                            at = (at + 1) & (slots - 1);
+                        ws.table[at] = {entry.hash, entry.pos, ws.stamp};
+                    }
                 }
-                const std::size_t mask = ws.table.size() - 1;
-                std::size_t at = static_cast<std::size_t>(hash) & mask;
-                for (; ws.table[at].second >= 0; at = (at + 1) & mask)
-                    if (ws.table[at].first == hash && ws.table[at].second != pos)
-                        ws.pairs.emplace_back(std::min(pos, ws.table[at].second), std::max(pos, ws.table[at].second));
-                ws.table[at] = {hash, pos};
+                place(slots - 1, hash, pos);
                 ++used;
             };
+            // Each pair is found when its second vertex is inserted: the pairs come sorted by
+            // their second position, and a stable counting sort by the first sorts them (unless
+            // a degenerate vertex added all its pairs at once).
+            bool sortedBySecond = true;
             const int pick = n - 2;
             for (int pos = 0; pos < m; ++pos)
             {
@@ -235,6 +290,7 @@ namespace singularis::planners
                 const int others = static_cast<int>(facesEnd(vertex) - faces) - 1;  // the last face is the new one
                 if (others > kMaxHashedFaces)
                 {
+                    sortedBySecond = false;
                     for (int q = 0; q < m; ++q)
                         if (q != pos)
                             ws.pairs.emplace_back(std::min(pos, q), std::max(pos, q));
@@ -261,7 +317,20 @@ namespace singularis::planners
                         ws.chosen[static_cast<std::size_t>(l)] = ws.chosen[static_cast<std::size_t>(l - 1)] + 1;
                 }
             }
-            std::sort(ws.pairs.begin(), ws.pairs.end());
+            if (sortedBySecond)
+            {
+                ws.bucket.assign(static_cast<std::size_t>(m) + 1, 0);
+                for (const auto &pair : ws.pairs)
+                    ++ws.bucket[static_cast<std::size_t>(pair.first) + 1];
+                for (int i = 0; i < m; ++i)
+                    ws.bucket[static_cast<std::size_t>(i) + 1] += ws.bucket[static_cast<std::size_t>(i)];
+                ws.sortedPairs.resize(ws.pairs.size());
+                for (const auto &pair : ws.pairs)
+                    ws.sortedPairs[static_cast<std::size_t>(ws.bucket[static_cast<std::size_t>(pair.first)]++)] = pair;
+                ws.pairs.swap(ws.sortedPairs);
+            }
+            else
+                std::sort(ws.pairs.begin(), ws.pairs.end());
             ws.pairs.erase(std::unique(ws.pairs.begin(), ws.pairs.end()), ws.pairs.end());
         }
 

@@ -199,58 +199,69 @@ TEST(Polytope, TheEndsOfAOneDimensionalDomainAreOpenUntilCut)
     EXPECT_EQ(p.exteriorVertex(1.0), -1);
 }
 
+namespace
+{
+    /** Cuts p in turn, checking after each cut its vertices against brute force, its edges (two
+        ends with n − 1 common tight constraints, none twice) and that the vertex at `kept`,
+        blocked before the cuts, is the only blocked one. */
+    void expectCutsThroughVertices(Polytope p, const Eigen::VectorXd &kept,
+                                   const std::vector<std::pair<Eigen::VectorXd, double>> &cuts)
+    {
+        const int n = p.dimension();
+        std::vector<std::pair<Eigen::VectorXd, double>> all;
+        for (int i = 0; i < n; ++i)
+            for (const double sign : {1.0, -1.0})
+                all.emplace_back(sign * Eigen::VectorXd::Unit(n, i), 1.0);
+        std::size_t corner = p.vertexCount();
+        for (std::size_t i = 0; i < p.vertexCount(); ++i)
+            if ((p.vertex(i) - kept).norm() < 1e-12)
+                corner = i;
+        ASSERT_LT(corner, p.vertexCount());
+        p.block(corner);
+        for (const auto &[a, beta] : cuts)
+        {
+            EXPECT_TRUE(p.cut(a, beta));
+            all.emplace_back(a, beta);
+            const std::vector<Eigen::VectorXd> brute = bruteForceVertices(all, n);
+            EXPECT_EQ(p.vertexCount(), brute.size());
+            for (const auto &v : brute)
+            {
+                bool found = false;
+                for (std::size_t i = 0; i < p.vertexCount(); ++i)
+                    found = found || (p.vertex(i) - v).norm() < 1e-9;
+                EXPECT_TRUE(found) << "missing vertex " << v.transpose();
+            }
+            std::set<std::pair<int, int>> seen;
+            for (const auto &[u, w] : p.edges())
+            {
+                EXPECT_TRUE(seen.insert({std::min(u, w), std::max(u, w)}).second) << "edge " << u << "-" << w << " twice";
+                int common = 0;
+                for (const auto &[a2, beta2] : all)
+                    common += std::abs(a2.dot(p.vertex(u)) - beta2) < 1e-9 && std::abs(a2.dot(p.vertex(w)) - beta2) < 1e-9;
+                EXPECT_GE(common, n - 1) << "edge " << u << "-" << w;
+            }
+            std::size_t blocked = 0;
+            for (std::size_t i = 0; i < p.vertexCount(); ++i)
+                if (p.blocked(i))
+                {
+                    ++blocked;
+                    EXPECT_LT((p.vertex(i) - kept).norm(), 1e-12);
+                }
+            EXPECT_EQ(blocked, 1u);
+        }
+    }
+}
+
 TEST(Polytope, CutsThroughVerticesKeepThemWithTheirExtraFaceAndTheirBlock)
 {
-    // x + y + z ≤ 1 cuts off (1, 1, 1) and passes through its three neighbours, which then lie
-    // on four faces; the next cut crosses edges between such vertices.
-    Polytope p(3, 1.0);
-    std::vector<std::pair<Eigen::VectorXd, double>> all;
-    for (int i = 0; i < 3; ++i)
-        for (const double sign : {1.0, -1.0})
-            all.emplace_back(sign * Eigen::VectorXd::Unit(3, i), 1.0);
-    const Eigen::Vector3d kept(-1.0, -1.0, 1.0);  // renumbered by the second cut
-    std::size_t corner = p.vertexCount();
-    for (std::size_t i = 0; i < p.vertexCount(); ++i)
-        if ((p.vertex(i) - kept).norm() < 1e-12)
-            corner = i;
-    ASSERT_LT(corner, p.vertexCount());
-    p.block(corner);
-    const std::vector<std::pair<Eigen::VectorXd, double>> cuts{{Eigen::Vector3d(1.0, 1.0, 1.0), 1.0},
-                                                                {Eigen::Vector3d(1.0, 0.0, 0.0), 0.5}};
-    for (const auto &[a, beta] : cuts)
-    {
-        EXPECT_TRUE(p.cut(a, beta));
-        all.emplace_back(a, beta);
-        const std::vector<Eigen::VectorXd> brute = bruteForceVertices(all, 3);
-        EXPECT_EQ(p.vertexCount(), brute.size());
-        for (const auto &v : brute)
-        {
-            bool found = false;
-            for (std::size_t i = 0; i < p.vertexCount(); ++i)
-                found = found || (p.vertex(i) - v).norm() < 1e-9;
-            EXPECT_TRUE(found) << "missing vertex " << v.transpose();
-        }
-        // Edges join vertices with two common tight constraints; none is doubled.
-        std::set<std::pair<int, int>> seen;
-        for (const auto &[u, w] : p.edges())
-        {
-            EXPECT_TRUE(seen.insert({std::min(u, w), std::max(u, w)}).second) << "edge " << u << "-" << w << " twice";
-            int common = 0;
-            for (const auto &[a2, beta2] : all)
-                common += std::abs(a2.dot(p.vertex(u)) - beta2) < 1e-9 && std::abs(a2.dot(p.vertex(w)) - beta2) < 1e-9;
-            EXPECT_GE(common, 2) << "edge " << u << "-" << w;
-        }
-        // The blocked corner is kept, and still blocked, wherever it moved.
-        std::size_t blocked = 0;
-        for (std::size_t i = 0; i < p.vertexCount(); ++i)
-            if (p.blocked(i))
-            {
-                ++blocked;
-                EXPECT_LT((p.vertex(i) - kept).norm(), 1e-12);
-            }
-        EXPECT_EQ(blocked, 1u);
-    }
-    // After both cuts: the four vertices with x = −1 and the five of the section x = 0.5, the
-    // square |y|, |z| ≤ 1 cut by y + z ≤ 0.5.
-    EXPECT_EQ(p.vertexCount(), 4u + 5u);
+    // x + y + z ≤ 1 cuts off (1, 1, 1), the last vertex, and passes through its three
+    // neighbours, which then lie on four faces; x ≤ 0.5 crosses edges between such vertices and
+    // renumbers the blocked (−1, −1, 1). It leaves the four vertices with x = −1 and the five of
+    // the section x = 0.5, the square |y|, |z| ≤ 1 cut by y + z ≤ 0.5.
+    expectCutsThroughVertices(Polytope(3, 1.0), Eigen::Vector3d(-1.0, -1.0, 1.0),
+                              {{Eigen::Vector3d(1.0, 1.0, 1.0), 1.0}, {Eigen::Vector3d(1.0, 0.0, 0.0), 0.5}});
+    // −x − y ≤ 0 cuts off (−1, −1), the first vertex, and passes through the next two; x ≤ 0.5
+    // then crosses the diagonal edge between them. The blocked (−1, 1) is renumbered by both.
+    expectCutsThroughVertices(Polytope(2, 1.0), Eigen::Vector2d(-1.0, 1.0),
+                              {{Eigen::Vector2d(-1.0, -1.0), 0.0}, {Eigen::Vector2d(1.0, 0.0), 0.5}});
 }

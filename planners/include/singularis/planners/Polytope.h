@@ -36,10 +36,19 @@ namespace singularis::planners
             std::vector<double> createdPoints;  ///< the new vertices, stride() apart
             std::vector<int> createdFaces;      ///< their faces, one list after another
             std::vector<int> createdFaceEnd;    ///< where each list ends in createdFaces
-            std::vector<int> faces;             ///< the face lists being rebuilt
-            std::vector<int> faceBegin;
-            std::vector<std::pair<std::uint64_t, int>> table;  ///< (hash of n − 2 faces, position in onFace); -1: empty
-            std::vector<std::pair<int, int>> pairs;           ///< candidate edges, positions in onFace
+            std::vector<int> faces;             ///< the old face lists, when they cannot grow in place
+            struct Slot
+            {
+                std::uint64_t hash;  ///< of n − 2 faces of a vertex
+                int pos;             ///< of the vertex in onFace
+                unsigned stamp;      ///< the call that filled it
+            };
+            std::vector<Slot> table;
+            std::vector<Slot> rehashed;
+            unsigned stamp = 0;
+            std::vector<std::pair<int, int>> pairs;        ///< candidate edges, positions in onFace
+            std::vector<std::pair<int, int>> sortedPairs;
+            std::vector<int> bucket;
             std::vector<std::pair<int, int>> faceEdges;       ///< old edges between old vertices on the face
             std::vector<int> chosen;
             std::vector<char> oldOnFace;  ///< per vertex: an old vertex on the new face
