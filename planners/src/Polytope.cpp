@@ -10,28 +10,28 @@ namespace singularis::planners
 {
     namespace
     {
+        /** Faces common to two sorted lists (a merge without data-dependent branches). */
         int commonFaces(const int *i, const int *iEnd, const int *j, const int *jEnd)
         {
             int count = 0;
             while (i != iEnd && j != jEnd)
             {
-                if (*i < *j)
-                    ++i;
-                else if (*j < *i)
-                    ++j;
-                else
-                {
-                    ++count;
-                    ++i;
-                    ++j;
-                }
+                const int a = *i, b = *j;
+                count += a == b;
+                i += a <= b;
+                j += b <= a;
             }
             return count;
         }
 
-        std::uint64_t mix(std::uint64_t hash, int face)
+        /** A face's key (the splitmix64 finaliser); a set of faces hashes to the sum of its keys,
+            so that the n − 1 subsets of n − 2 of them that leave one out cost one subtraction each. */
+        std::uint64_t faceKey(int face)
         {
-            return hash ^ (static_cast<std::uint64_t>(face) + 0x9e3779b97f4a7c15ULL + (hash << 6) + (hash >> 2));
+            std::uint64_t z = static_cast<std::uint64_t>(face) + 0x9e3779b97f4a7c15ULL;
+            z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+            z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+            return z ^ (z >> 31);
         }
 
         /** Beyond this many faces a (degenerate) vertex is compared with every other one instead of
@@ -103,17 +103,40 @@ namespace singularis::planners
         offsets_.push_back(beta);
         const std::vector<double> &d = ws.distance;
 
-        // New vertices where edges cross the hyperplane, with the kept end of their edge.
+        // Sides (−1 inside, 0 on the hyperplane, 1 outside) and the new numbers of the kept
+        // vertices, in their order (-1: dropped).
+        ws.side.resize(count);
+        ws.index.resize(count);
+        ws.onPlane.clear();
+        int kept = 0;
+        for (std::size_t i = 0; i < count; ++i)
+        {
+            const signed char side = d[i] > tolerance ? 1 : (d[i] < -tolerance ? -1 : 0);
+            ws.side[i] = side;
+            ws.index[i] = side > 0 ? -1 : kept++;
+            if (side == 0)
+                ws.onPlane.push_back(ws.index[i]);
+        }
+
+        // One pass over the edges: a kept one is renumbered in place; one that crosses the
+        // hyperplane gives a new vertex, with (in onFace) the new number of its kept end.
         ws.createdPoints.clear();
         ws.createdFaces.clear();
         ws.createdFaceEnd.clear();
-        ws.onFace.clear();  // first: the kept end of each created vertex's edge
-        for (const auto &[u, w] : edges_)
+        ws.onFace.clear();
+        std::size_t keptEdges = 0;
+        for (std::size_t e = 0; e < edges_.size(); ++e)
         {
-            const bool uIn = d[u] < -tolerance, wIn = d[w] < -tolerance;
-            if (!((uIn && d[w] > tolerance) || (wIn && d[u] > tolerance)))
+            const auto [u, w] = edges_[e];
+            const int su = ws.side[static_cast<std::size_t>(u)], sw = ws.side[static_cast<std::size_t>(w)];
+            if (su <= 0 && sw <= 0)
+            {
+                edges_[keptEdges++] = {ws.index[static_cast<std::size_t>(u)], ws.index[static_cast<std::size_t>(w)]};
                 continue;
-            const int in = uIn ? u : w, out = uIn ? w : u;
+            }
+            if (su * sw != -1)
+                continue;
+            const int in = su < 0 ? u : w, out = su < 0 ? w : u;
             ws.createdPoints.resize(ws.createdPoints.size() + step, 0.0);
             Eigen::Map<Eigen::VectorXd>(ws.createdPoints.data() + ws.createdPoints.size() - step, dimension_) =
                 vertex(in) + (d[in] / (d[in] - d[out])) * (vertex(out) - vertex(in));
@@ -122,18 +145,20 @@ namespace singularis::planners
                                   std::back_inserter(ws.createdFaces));
             ws.createdFaces.push_back(face);  // face ids grow: the list stays sorted
             ws.createdFaceEnd.push_back(static_cast<int>(ws.createdFaces.size()));
-            ws.onFace.push_back(in);
+            ws.onFace.push_back(ws.index[static_cast<std::size_t>(in)]);
         }
+        edges_.resize(keptEdges);
+        const std::size_t oldEdges = keptEdges;
 
-        // Drop the vertices outside, renumbering in place; the created ones follow. Old vertices
+        // Drop the vertices outside, moving the kept ones down; the created ones follow. Old vertices
         // on the hyperplane join the new face: their lists grow by one, in place unless one would
         // grow into the list of the next vertex before enough lists were dropped.
         bool inPlace = true;
         std::ptrdiff_t growth = 0;
         for (std::size_t i = 0; i < count && inPlace; ++i)
-            if (d[i] > tolerance)
+            if (ws.side[i] > 0)
                 growth -= faceBegin_[i + 1] - faceBegin_[i];
-            else if (d[i] >= -tolerance)
+            else if (ws.side[i] == 0)
             {
                 inPlace = growth < 0;
                 ++growth;
@@ -141,74 +166,61 @@ namespace singularis::planners
         const int *source = faces_.data();
         if (!inPlace)
         {
-            const auto gained = std::count_if(d.begin(), d.end(), [&](double e) { return std::abs(e) <= tolerance; });
             ws.faces.assign(faces_.begin(), faces_.end());
-            faces_.resize(faces_.size() + static_cast<std::size_t>(gained));
+            faces_.resize(faces_.size() + ws.onPlane.size());
             source = ws.faces.data();
         }
         // Runs of kept vertices move with one copy each; a run ends after a vertex on the
         // hyperplane, whose list gains the new face. faceBegin_ is rewritten behind its reads.
-        ws.index.assign(count, -1);
-        std::size_t kept = 0;
+        std::size_t moved = 0;
         int write = 0, begin = faceBegin_[0];
         for (std::size_t i = 0; i < count;)
         {
-            if (d[i] > tolerance)
+            if (ws.side[i] > 0)
             {
                 begin = faceBegin_[++i];
                 continue;
             }
             std::size_t j = i;
             bool onPlane = false;
-            while (j < count && d[j] <= tolerance && !onPlane)
-                onPlane = d[j++] >= -tolerance;
-            if (kept != i)
+            while (j < count && ws.side[j] <= 0 && !onPlane)
+                onPlane = ws.side[j++] == 0;
+            if (moved != i)
             {
-                std::copy(points_.data() + i * step, points_.data() + j * step, points_.data() + kept * step);
+                std::copy(points_.data() + i * step, points_.data() + j * step, points_.data() + moved * step);
                 std::copy(blocked_.begin() + static_cast<std::ptrdiff_t>(i), blocked_.begin() + static_cast<std::ptrdiff_t>(j),
-                          blocked_.begin() + static_cast<std::ptrdiff_t>(kept));
+                          blocked_.begin() + static_cast<std::ptrdiff_t>(moved));
             }
             const int end = faceBegin_[j];
             if (write != begin || !inPlace)
                 std::copy(source + begin, source + end, faces_.data() + write);  // forward: write < begin
             const int shift = write - begin;
             for (std::size_t k = i; k < j; ++k)
-            {
-                ws.index[k] = static_cast<int>(kept + (k - i));
-                faceBegin_[kept + (k - i) + 1] = faceBegin_[k + 1] + shift;
-            }
+                faceBegin_[moved + (k - i) + 1] = faceBegin_[k + 1] + shift;
             write = end + shift;
-            kept += j - i;
+            moved += j - i;
             if (onPlane)
                 faces_[static_cast<std::size_t>(write++)] = face;
-            faceBegin_[kept] = write;
+            faceBegin_[moved] = write;
             begin = end;
             i = j;
         }
-        std::size_t keptEdges = 0;
-        for (const auto &[u, w] : edges_)
-            if (ws.index[u] >= 0 && ws.index[w] >= 0)
-                edges_[keptEdges++] = {ws.index[u], ws.index[w]};
-        edges_.resize(keptEdges);
-        const std::size_t oldEdges = keptEdges;
         const std::size_t created = ws.onFace.size();
-        points_.resize(kept * step);
+        points_.resize(moved * step);
         points_.insert(points_.end(), ws.createdPoints.begin(), ws.createdPoints.end());
-        blocked_.resize(kept);
-        blocked_.resize(kept + created, 0);
+        blocked_.resize(moved);
+        blocked_.resize(moved + created, 0);
         for (std::size_t k = 0; k < created; ++k)
         {
-            edges_.emplace_back(ws.index[static_cast<std::size_t>(ws.onFace[k])], static_cast<int>(kept + k));
-            ws.onFace[k] = static_cast<int>(kept + k);
+            edges_.emplace_back(ws.onFace[k], static_cast<int>(moved + k));
+            ws.onFace[k] = static_cast<int>(moved + k);
         }
         faces_.resize(static_cast<std::size_t>(write));
         faces_.insert(faces_.end(), ws.createdFaces.begin(), ws.createdFaces.end());
-        faceBegin_.resize(kept + 1);
+        faceBegin_.resize(moved + 1);
         for (const int createdEnd : ws.createdFaceEnd)
             faceBegin_.push_back(write + createdEnd);
-        for (std::size_t i = 0; i < count; ++i)
-            if (ws.index[i] >= 0 && d[i] >= -tolerance)
-                ws.onFace.push_back(ws.index[i]);
+        ws.onFace.insert(ws.onFace.end(), ws.onPlane.begin(), ws.onPlane.end());
 
         // Vertices on the new face are joined when they share n − 1 faces (an edge of the face);
         // two old ones keep the edge they may already have.
@@ -224,6 +236,7 @@ namespace singularis::planners
         // two vertices with n − 1 common faces share the new face and n − 2 of their other faces,
         // so they share the hash of those n − 2.
         ws.pairs.clear();
+        bool checked = false;  // every pair is known to have n − 1 common faces
         if (n <= 2 || m <= kAllPairs)
         {
             for (int i = 0; i < m; ++i)
@@ -241,23 +254,46 @@ namespace singularis::planners
                 slots *= 2;
             const auto restamp = [&ws](std::size_t size) {
                 if (ws.table.size() < size)
-                    ws.table.resize(size, {0, -1, 0});
+                    ws.table.resize(size, {0, -1, 0, -1});
                 if (++ws.stamp == 0)  // wrapped: no stale entry may carry the new stamp
                 {
-                    std::fill(ws.table.begin(), ws.table.end(), Workspace::Slot{0, -1, 0});
+                    std::fill(ws.table.begin(), ws.table.end(), Workspace::Slot{0, -1, 0, -1});
                     ws.stamp = 1;
                 }
             };
             restamp(slots);
             std::size_t used = 0;
-            const auto place = [&ws](std::size_t mask, std::uint64_t hash, int pos) {
+            // A simple vertex's entry names the face it leaves out, and a match of two such
+            // entries is checked at once: the rest of their lists must be equal. Then the pair
+            // has its n − 1 common faces (those and the new one) and needs no merge below.
+            checked = true;
+            const int pick = n - 2;
+            const auto sameRest = [&](int pos, int left, int other, int otherLeft) {
+                const int *a = facesBegin(static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)]));
+                const int *b = facesBegin(static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(other)]));
+                bool same = true;
+                for (int k = 0, ka = 0, kb = 0; k < pick; ++k, ++ka, ++kb)
+                {
+                    ka += ka == left;
+                    kb += kb == otherLeft;
+                    same = same && a[ka] == b[kb];
+                }
+                return same;
+            };
+            const auto place = [&](std::size_t mask, std::uint32_t hash, int pos, int left) {
                 std::size_t at = static_cast<std::size_t>(hash) & mask;
                 for (; ws.table[at].stamp == ws.stamp; at = (at + 1) & mask)
-                    if (ws.table[at].hash == hash && ws.table[at].pos != pos)
-                        ws.pairs.emplace_back(std::min(pos, ws.table[at].pos), std::max(pos, ws.table[at].pos));
-                ws.table[at] = {hash, pos, ws.stamp};
+                {
+                    const Workspace::Slot &entry = ws.table[at];
+                    if (entry.hash != hash || entry.pos == pos)
+                        continue;
+                    if (left >= 0 && entry.left >= 0 && !sameRest(pos, left, entry.pos, entry.left))
+                        continue;
+                    ws.pairs.emplace_back(std::min(pos, entry.pos), std::max(pos, entry.pos));
+                }
+                ws.table[at] = {hash, pos, ws.stamp, left};
             };
-            const auto insert = [&](std::uint64_t hash, int pos) {
+            const auto insert = [&](std::uint32_t hash, int pos, int left) {
                 if (2 * (used + 1) > slots)
                 {
                     // Rehash into a table twice the size (degenerate vertices with many faces).
@@ -272,17 +308,16 @@ namespace singularis::planners
                         std::size_t at = static_cast<std::size_t>(entry.hash) & (slots - 1);
                         while (ws.table[at].stamp == ws.stamp)
                             at = (at + 1) & (slots - 1);
-                        ws.table[at] = {entry.hash, entry.pos, ws.stamp};
+                        ws.table[at] = {entry.hash, entry.pos, ws.stamp, entry.left};
                     }
                 }
-                place(slots - 1, hash, pos);
+                place(slots - 1, hash, pos, left);
                 ++used;
             };
             // Each pair is found when its second vertex is inserted: the pairs come sorted by
             // their second position, and a stable counting sort by the first sorts them (unless
             // a degenerate vertex added all its pairs at once).
             bool sortedBySecond = true;
-            const int pick = n - 2;
             for (int pos = 0; pos < m; ++pos)
             {
                 const auto vertex = static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)]);
@@ -291,6 +326,7 @@ namespace singularis::planners
                 if (others > kMaxHashedFaces)
                 {
                     sortedBySecond = false;
+                    checked = false;
                     for (int q = 0; q < m; ++q)
                         if (q != pos)
                             ws.pairs.emplace_back(std::min(pos, q), std::max(pos, q));
@@ -298,6 +334,16 @@ namespace singularis::planners
                 }
                 if (others < pick)
                     continue;
+                if (others == pick + 1)  // a simple vertex: leave each of its other faces out
+                {
+                    std::uint64_t all = 0;
+                    for (int k = 0; k < others; ++k)
+                        all += faceKey(faces[k]);
+                    for (int k = 0; k < others; ++k)
+                        insert(static_cast<std::uint32_t>(all - faceKey(faces[k])), pos, k);
+                    continue;
+                }
+                checked = false;  // a degenerate vertex: its subsets are not checked
                 ws.chosen.resize(static_cast<std::size_t>(pick));
                 for (int k = 0; k < pick; ++k)
                     ws.chosen[static_cast<std::size_t>(k)] = k;
@@ -305,8 +351,8 @@ namespace singularis::planners
                 {
                     std::uint64_t hash = 0;
                     for (const int c : ws.chosen)
-                        hash = mix(hash, faces[c]);
-                    insert(hash, pos);
+                        hash += faceKey(faces[c]);
+                    insert(static_cast<std::uint32_t>(hash), pos, -1);
                     int k = pick - 1;
                     while (k >= 0 && ws.chosen[static_cast<std::size_t>(k)] == others - pick + k)
                         --k;
@@ -356,7 +402,7 @@ namespace singularis::planners
         {
             const int u = ws.onFace[static_cast<std::size_t>(i)], w = ws.onFace[static_cast<std::size_t>(j)];
             const auto uu = static_cast<std::size_t>(u), ww = static_cast<std::size_t>(w);
-            if (commonFaces(facesBegin(uu), facesEnd(uu), facesBegin(ww), facesEnd(ww)) < n - 1)
+            if (!checked && commonFaces(facesBegin(uu), facesEnd(uu), facesBegin(ww), facesEnd(ww)) < n - 1)
                 continue;
             const bool known = static_cast<std::size_t>(i) >= created &&
                                std::binary_search(ws.faceEdges.begin(), ws.faceEdges.end(), std::make_pair(std::min(u, w), std::max(u, w)));

@@ -31,7 +31,9 @@ namespace singularis::planners
         struct Workspace
         {
             std::vector<double> distance;
-            std::vector<int> index;
+            std::vector<signed char> side;  ///< −1 inside, 0 on the hyperplane, 1 outside
+            std::vector<int> index;         ///< new number of a kept vertex, -1: dropped
+            std::vector<int> onPlane;       ///< new numbers of the old vertices on the hyperplane
             std::vector<int> onFace;
             std::vector<double> createdPoints;  ///< the new vertices, stride() apart
             std::vector<int> createdFaces;      ///< their faces, one list after another
@@ -39,9 +41,10 @@ namespace singularis::planners
             std::vector<int> faces;             ///< the old face lists, when they cannot grow in place
             struct Slot
             {
-                std::uint64_t hash;  ///< of n − 2 faces of a vertex
+                std::uint32_t hash;  ///< of n − 2 faces of a vertex
                 int pos;             ///< of the vertex in onFace
                 unsigned stamp;      ///< the call that filled it
+                int left;            ///< the face of a simple vertex left out (its position), -1: other subsets
             };
             std::vector<Slot> table;
             std::vector<Slot> rehashed;
