@@ -18,6 +18,13 @@ namespace singularis::apps
             po::store(po::command_line_parser(args).options(options).positional(p).run(), vm);
             po::notify(vm);
         }
+        catch (const po::required_option &e)
+        {
+            // The positional argument is an option only inside program_options: not "--file".
+            if (positional != nullptr && e.get_option_name() == std::string("--") + positional)
+                throw UsageError{std::string("missing the ") + positional + " argument\n" + usage};
+            throw UsageError{std::string(e.what()) + "\n" + usage};
+        }
         catch (const po::error &e)
         {
             throw UsageError{std::string(e.what()) + "\n" + usage};

@@ -43,24 +43,23 @@ namespace singularis::apps
                 throw UsageError{"cannot write '" + path + "'"};
             }
         }
+        // Devices first, so that a failed one leaves no regular file renamed into place.
+        for (std::size_t k = 0; k < outputs.size(); ++k)
+            if (temporaries[k].empty() && !write(outputs[k].first, outputs[k].second, std::ios::binary))
+            {
+                removeAll();
+                throw UsageError{"cannot write '" + outputs[k].first + "'"};
+            }
         for (std::size_t k = 0; k < outputs.size(); ++k)
         {
-            const std::string &path = outputs[k].first;
             if (temporaries[k].empty())
-            {
-                if (!write(path, outputs[k].second, std::ios::binary))
-                {
-                    removeAll();
-                    throw UsageError{"cannot write '" + path + "'"};
-                }
                 continue;
-            }
             std::error_code error;
-            std::filesystem::rename(temporaries[k], path, error);
+            std::filesystem::rename(temporaries[k], outputs[k].first, error);
             if (error)
             {
                 removeAll();
-                throw UsageError{"cannot write '" + path + "': " + error.message()};
+                throw UsageError{"cannot write '" + outputs[k].first + "': " + error.message()};
             }
         }
     }

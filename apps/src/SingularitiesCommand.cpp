@@ -208,6 +208,10 @@ namespace singularis::apps
             if (plotNames.size() < 2 || plotNames.size() > 3 ||
                 std::any_of(plotNames.begin(), plotNames.end(), [](const std::string &n) { return n.empty(); }))
                 throw fail("--plot needs 2 or 3 comma-separated names, got '" + vm["plot"].as<std::string>() + "'");
+            for (std::size_t k = 1; k < plotNames.size(); ++k)
+                if (std::find(plotNames.begin(), plotNames.begin() + static_cast<std::ptrdiff_t>(k), plotNames[k]) !=
+                    plotNames.begin() + static_cast<std::ptrdiff_t>(k))
+                    throw fail("--plot names '" + plotNames[k] + "' twice: it needs different names");
             if (vm.count("html") && plotNames.size() != 3)
                 throw fail("--html needs 3 --plot names");
         }

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <set>
+#include <vector>
 
 #include "singularis/mechanisms/InputError.h"
 #include "singularis/solver/ExpressionParser.h"
@@ -38,7 +39,14 @@ namespace singularis::mechanisms
             throw InputError(path, 0, 0, "is a directory, not a YAML file");
         try
         {
-            return YAML::LoadFile(path);
+            const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(path);
+            if (documents.size() > 1)
+            {
+                const YAML::Mark mark = documents[1].Mark();
+                throw InputError(path, mark.line + 1, mark.column + 1,
+                                 "a second YAML document: a file holds one mechanism or problem");
+            }
+            return documents.empty() ? YAML::Node() : documents.front();
         }
         catch (const YAML::BadFile &)
         {

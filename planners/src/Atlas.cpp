@@ -347,17 +347,21 @@ namespace singularis::planners
 
     bool Atlas::refineSegment(int owner, const Eigen::Ref<const Eigen::VectorXd> &from,
                               const Eigen::Ref<const Eigen::VectorXd> &to, double delta,
-                              std::vector<Eigen::VectorXd> &points) const
+                              std::vector<Eigen::VectorXd> &points, const ompl::base::PlannerTerminationCondition &ptc) const
     {
         const Eigen::VectorXd start = from;
         const Eigen::VectorXd direction = to - from;
-        const int pieces = std::max(1, static_cast<int>(std::ceil(direction.norm() / delta)));
+        // At most 2^53 pieces, where doubles still count them exactly (ptc stops far sooner).
+        const auto pieces = static_cast<long long>(std::max(1.0, std::min(std::ceil(direction.norm() / delta), 9.0e15)));
         // Newton starts from the parabola through the three previous points (equal steps in t),
         // two orders closer to M than the previous point itself (the secant on the second step).
         Eigen::VectorXd previous = start, before = start, earlier = start, near(ambient_);
-        for (int k = 1; k <= pieces; ++k)
+        for (long long k = 1; k <= pieces; ++k)
         {
-            const double t0 = static_cast<double>(k - 1) / pieces, t1 = static_cast<double>(k) / pieces;
+            if (ptc())
+                return false;
+            const double t0 = static_cast<double>(k - 1) / static_cast<double>(pieces);
+            const double t1 = static_cast<double>(k) / static_cast<double>(pieces);
             if (k > 2)
                 near = 3.0 * (previous - before) + earlier;
             else if (k > 1)

@@ -170,12 +170,12 @@ namespace singularis::planners
     }
 
     bool AtlasPlanner::refine(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &to,
-                              std::vector<Eigen::VectorXd> &states) const
+                              std::vector<Eigen::VectorXd> &states, const ompl::base::PlannerTerminationCondition &ptc) const
     {
         if ((to - from).norm() < 1e-12)
             return true;
         const std::size_t first = states.size();
-        if (!atlas_->refineSegment(owner, from, to, delta_, states))
+        if (!atlas_->refineSegment(owner, from, to, delta_, states, ptc))
             return false;
         // Each refined state passed the projection's own test, ‖F‖ ≤ the constraint's tolerance.
         ompl::base::State *scratch = si_->allocState();
@@ -383,7 +383,7 @@ namespace singularis::planners
             // Refinement: x_s → centre of the first chart, centre → ψ_i(c/2) → centre between
             // neighbours, last centre → x_g.
             std::vector<Eigen::VectorXd> states{xs};
-            bool ok = refine(path.front(), xs, atlas_->chart(path.front()).centre(), states);
+            bool ok = refine(path.front(), xs, atlas_->chart(path.front()).centre(), states, ptc);
             std::pair<int, int> failed{-1, -1};
             for (std::size_t k = 0; ok && k + 1 < path.size(); ++k)
             {
@@ -391,12 +391,17 @@ namespace singularis::planners
                 const Chart &b = atlas_->chart(path[k + 1]);
                 Eigen::VectorXd middle(a.centre().size());
                 ok = atlas_->psi(path[k], 0.5 * a.psiInverse(b.centre()), middle) &&
-                     refine(path[k], a.centre(), middle, states) && refine(path[k + 1], middle, b.centre(), states);
+                     refine(path[k], a.centre(), middle, states, ptc) && refine(path[k + 1], middle, b.centre(), states, ptc);
                 if (!ok)
                     failed = {path[k], path[k + 1]};
             }
             if (ok)
-                ok = refine(path.back(), atlas_->chart(path.back()).centre(), xg, states);
+                ok = refine(path.back(), atlas_->chart(path.back()).centre(), xg, states, ptc);
+            if (!ok && ptc())
+            {
+                OMPL_INFORM("%s: stopped while refining the path (%zu states)", getName().c_str(), states.size());
+                return ompl::base::PlannerStatus::TIMEOUT;
+            }
             if (!ok && failed.first < 0 && !fullAtlas_ && goalChart == startChart && startChart >= 0)
             {
                 goalChart = atlas_->addChart(xg);

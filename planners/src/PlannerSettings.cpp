@@ -1,6 +1,9 @@
 #include "singularis/planners/PlannerSettings.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace singularis::planners
 {
@@ -28,7 +31,14 @@ namespace singularis::planners
             settings.plannerColumn = n.Mark().column + 1;
         }
         if (const YAML::Node n = planning["time_limit"])
-            settings.timeLimit = readPositive(in, n, "'time_limit' (seconds)");
+        {
+            // YAML's infinity, as --time-limit inf: no limit.
+            const std::string text = n.IsScalar() ? n.Scalar() : std::string();
+            const bool infinite = text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf" ||
+                                  text == "+.Inf" || text == "+.INF";
+            settings.timeLimit = infinite ? std::numeric_limits<double>::infinity()
+                                          : readPositive(in, n, "'time_limit' (seconds, or .inf)");
+        }
         if (const YAML::Node n = planning["r"])
             settings.radius = readPositive(in, n, "'r'");
         if (const YAML::Node n = planning["epsilon"])
@@ -81,6 +91,8 @@ namespace singularis::planners
             const std::string name = in.string(item, "a " + noun);
             if (!known(name))
                 in.fail(item, "'plot' names '" + name + "', which is not " + which);
+            if (std::find(names.begin(), names.end(), name) != names.end())
+                in.fail(item, "'plot' names '" + name + "' twice: it needs two different " + noun + "s");
             names.push_back(name);
         }
         return names;

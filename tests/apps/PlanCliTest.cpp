@@ -158,6 +158,12 @@ TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
     const CliRun r = runCli("plan " + singularis::test::modelPath("three-rrr-mode-change") + " --time-limit 0.01 --out " + out);
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(readJson(out)["status"], "timeout");
+
+    // The path refinement obeys the limit too: a tiny delta made it run on, past any limit.
+    const std::string tiny = sinusoidVariant("tiny-delta", "  r: 0.25\n", "  r: 0.25\n  delta: 1.0e-9\n");
+    const CliRun t = runCli("plan " + tiny + " --time-limit 0.5 --out " + out);
+    EXPECT_EQ(t.status, 1) << t.err;
+    EXPECT_EQ(readJson(out)["status"], "timeout");
 }
 
 TEST(PlanCli, AnInfiniteTimeLimitMeansNoLimitAndAGoalAtTheStartIsReachedAtOnce)
@@ -166,6 +172,10 @@ TEST(PlanCli, AnInfiniteTimeLimitMeansNoLimitAndAGoalAtTheStartIsReachedAtOnce)
     // made a detour through other charts.
     const std::string out = scratch("inf.json");
     CliRun r = runCli("plan " + singularis::test::modelPath("sinusoid-plan") + " --time-limit inf --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(readJson(out)["status"], "solved");
+    // The same in the file, as YAML's .inf.
+    r = runCli("plan " + sinusoidVariant("inf-in-file", "  r: 0.25\n", "  r: 0.25\n  time_limit: .inf\n") + " --out " + out);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(readJson(out)["status"], "solved");
 
@@ -204,6 +214,8 @@ TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
         {"overdetermined_start", "start: {q2: -4.325, q3: -0.378}", "start: {q1: 0.1, q2: -4.325, q3: -0.378}",
          ":17:10: the start configuration could not be completed by Newton"},
         {"unknown_planner_in_file", "  r: 0.25\n", "  r: 0.25\n  planner: ompl:Foo\n", ":22:12: unknown planner 'ompl:Foo'"},
+        {"plot_twice", "plot: [q2, q3]", "plot: [q2, q2]", ":23:14: 'plot' names 'q2' twice"},
+        {"second_document", "  plot: [q2, q3]\n", "  plot: [q2, q3]\n---\nname: other\n", ":25:1: a second YAML document"},
     };
     for (const Case &c : cases)
     {
@@ -243,6 +255,18 @@ TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
         EXPECT_FALSE(std::filesystem::exists(scratch("spherical.json")));
     }
     EXPECT_EQ(runCli("plan " + model).status, 2);  // --out is required
+    {
+        const CliRun r = runCli("plan --out " + scratch("nofile.json"));
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.err.find("missing the file argument"), std::string::npos) << r.err;  // not "--file"
+    }
+    if (std::filesystem::is_character_file("/dev/full"))
+    {
+        // A device that cannot be written: the path file is not left behind either.
+        const CliRun r = runCli("plan " + model + " --out " + scratch("full.json") + " --svg /dev/full");
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_FALSE(std::filesystem::exists(scratch("full.json")));
+    }
     EXPECT_EQ(runCli("plan " + singularis::test::modelPath("sinusoid") + " --out " + scratch("y.json")).status, 2);
 }
 

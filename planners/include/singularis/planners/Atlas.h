@@ -107,10 +107,12 @@ namespace singularis::planners
         /** Points of M along the segment from `from` to `to` (both on M): the ambient segment is
             mapped to chart `owner`'s parameters and through ψ, and bisected until consecutive
             points are at most `delta` apart. Appends the points after `from`, ending with the
-            projection of `to`; false if a projection fails. */
+            projection of `to`; false if a projection fails or `ptc` stops it (a tiny delta makes
+            a long refinement). */
         bool refineSegment(int owner, const Eigen::Ref<const Eigen::VectorXd> &from,
                            const Eigen::Ref<const Eigen::VectorXd> &to, double delta,
-                           std::vector<Eigen::VectorXd> &points) const;
+                           std::vector<Eigen::VectorXd> &points,
+                           const ompl::base::PlannerTerminationCondition &ptc = ompl::base::plannerNonTerminatingCondition()) const;
 
         /** Number of charts with a blocked vertex (expansion failed there). */
         std::size_t frontierCount() const;

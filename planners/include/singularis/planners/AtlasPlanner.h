@@ -160,9 +160,10 @@ namespace singularis::planners
             sets `stopped` when ptc or max_charts interrupted it. */
         std::vector<int> search(int start, int goal, const Eigen::VectorXd &xGoal, bool expand,
                                 const ompl::base::PlannerTerminationCondition &ptc, bool &stopped);
-        /** Appends the refined, checked states of the segment to `states`; false if one fails. */
-        bool refine(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &to,
-                    std::vector<Eigen::VectorXd> &states) const;
+        /** Appends the refined, checked states of the segment to `states`; false if one fails or
+            ptc stops the refinement. */
+        bool refine(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &to, std::vector<Eigen::VectorXd> &states,
+                    const ompl::base::PlannerTerminationCondition &ptc) const;
         /** x satisfies the constraint, lies in D and is valid (`scratch` holds it as a state). */
         bool acceptable(const Eigen::VectorXd &x, ompl::base::State *scratch) const;
         /** x lies in D and is valid. */
