@@ -231,6 +231,8 @@ namespace singularis::apps
         picture.title = title.str();
         picture.xName = f.coordinates()[plot[0]].name;
         picture.yName = f.coordinates()[plot[1]].name;
+        picture.xPeriodic = f.coordinates()[plot[0]].type != mechanisms::NamedCoordinate::Type::Value;
+        picture.yPeriodic = f.coordinates()[plot[1]].type != mechanisms::NamedCoordinate::Type::Value;
         if (atlas)
             addAtlas(picture, *atlas, project);
         for (const auto &x : report.states)

@@ -20,6 +20,8 @@ namespace singularis::apps
         std::vector<std::vector<Eigen::Vector2d>> polygons;  ///< charts of a 2-D manifold: P_i's vertices in order
         std::vector<Eigen::Vector2d> centres;                ///< chart centres
         std::vector<Eigen::Vector2d> path;
+        /** An axis of angles in (−π, π]: the path is broken where it wraps, not drawn across. */
+        bool xPeriodic = false, yPeriodic = false;
         Eigen::Vector2d start = Eigen::Vector2d::Zero();
         Eigen::Vector2d goal = Eigen::Vector2d::Zero();
         std::vector<ProjectedBox> boxes;                     ///< drawn in red, clipped to the plane

@@ -152,6 +152,44 @@ TEST(PlanCli, BothDeterminantsAndTheirSignChangesAreReported)
     EXPECT_EQ(j["det_Ly_sign_changes"].get<int>(), 0);
 }
 
+TEST(PlanCli, APlottedAngleThatWrapsAtPiBreaksThePathInsteadOfCrossingThePlot)
+{
+    // The four-bar's crank from A = 2.8 to A = -2.8 the short way, through pi: A is reported in
+    // (-pi, pi], so the plotted path jumps from about pi to about -pi once.
+    std::string text = readText(std::string(SINGULARIS_TEST_DATA_DIR) + "/four-bar-plan.yaml");
+    for (const auto &[from, to] : {std::pair<std::string, std::string>{"start: {A: 1.0472}", "start: {A: 2.8}"},
+                                   {"goal: {A: 2.5}", "goal: {A: -2.8}"},
+                                   {"  epsilon: 0.1\n", "  epsilon: 0.1\n  plot: [A, D]\n"}})
+        text.replace(text.find(from), from.size(), to);
+    const std::string problem = scratch("wrap.yaml"), out = scratch("wrap.json"), svg = scratch("wrap.svg");
+    std::ofstream(problem) << text;
+    const CliRun r = runCli("plan " + problem + " --out " + out + " --svg " + svg);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_LT(j["length"].get<double>(), 1.0);  // not the long way round (5.7 rad of the crank alone)
+    int wraps = 0;
+    for (std::size_t k = 1; k < j["states"].size(); ++k)
+        wraps += std::abs(j["states"][k]["A"].get<double>() - j["states"][k - 1]["A"].get<double>()) > M_PI;
+    EXPECT_EQ(wraps, 1);
+    // One polyline per side of the wrap, with no step across the 700 px frame.
+    const std::string picture = readText(svg);
+    std::size_t polylines = 0;
+    double longest = 0.0;
+    for (std::size_t at = picture.find("<polyline"); at != std::string::npos; at = picture.find("<polyline", at + 1))
+    {
+        ++polylines;
+        const std::size_t begin = picture.find("points=\"", at) + 8, end = picture.find('"', begin);
+        std::istringstream points(picture.substr(begin, end - begin));
+        double x, y, px = 0.0, py = 0.0;
+        char comma;
+        for (bool first = true; points >> x >> comma >> y; first = false, px = x, py = y)
+            if (!first)
+                longest = std::max(longest, std::hypot(x - px, y - py));
+    }
+    EXPECT_EQ(polylines, 2u);
+    EXPECT_LT(longest, 100.0);
+}
+
 TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
 {
     const std::string out = scratch("timeout.json");
