@@ -44,9 +44,11 @@ namespace singularis::mechanisms
             {
                 const YAML::Mark mark = documents[1].Mark();
                 throw InputError(path, mark.line + 1, mark.column + 1,
-                                 "a second YAML document: a file holds one mechanism or problem");
+                                 "a second YAML document: the file must hold one");
             }
-            return documents.empty() ? YAML::Node() : documents.front();
+            if (documents.empty() || documents.front().IsNull())
+                throw InputError(path, 1, 1, "the file is empty: expected a YAML map");
+            return documents.front();
         }
         catch (const YAML::BadFile &)
         {

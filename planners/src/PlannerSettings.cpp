@@ -72,6 +72,8 @@ namespace singularis::planners
             for (const auto &kv : n)
             {
                 const std::string name = in.identifier(kv.first, "a planner parameter name");
+                if (planning[name])
+                    in.fail(kv.first, "'" + name + "' is given both in 'planning' and in 'parameters'");
                 if (!kv.second.IsScalar())
                     in.fail(kv.second, "expected the value of planner parameter '" + name + "' as a scalar");
                 settings.parameters.push_back({name, kv.second.Scalar(), kv.second.Mark().line + 1, kv.second.Mark().column + 1});

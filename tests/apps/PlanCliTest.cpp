@@ -253,6 +253,8 @@ TEST(PlanCli, BadInputIsReportedWithFileLineAndColumn)
          ":17:10: the start configuration could not be completed by Newton"},
         {"unknown_planner_in_file", "  r: 0.25\n", "  r: 0.25\n  planner: ompl:Foo\n", ":22:12: unknown planner 'ompl:Foo'"},
         {"plot_twice", "plot: [q2, q3]", "plot: [q2, q2]", ":23:14: 'plot' names 'q2' twice"},
+        {"parameter_twice", "  r: 0.25\n", "  r: 0.25\n  parameters: {r: 0.3}\n",
+         ":22:16: 'r' is given both in 'planning' and in 'parameters'"},
         {"second_document", "  plot: [q2, q3]\n", "  plot: [q2, q3]\n---\nname: other\n", ":25:1: a second YAML document"},
     };
     for (const Case &c : cases)

@@ -35,6 +35,8 @@ namespace
         {"duplicate-key.yaml", "is given twice"},
         {"auxiliary-input.yaml", "cannot be auxiliary"},
         {"auxiliary-all.yaml", "at least one variable that is not auxiliary"},
+        {"empty.yaml", "the file is empty"},
+        {"two-documents.yaml", "a second YAML document"},
     };
 }
 

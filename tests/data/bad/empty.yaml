@@ -1,0 +1,1 @@
+# Test data: a file with no YAML document (only this comment).
