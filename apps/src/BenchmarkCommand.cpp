@@ -262,6 +262,9 @@ namespace singularis::apps
         const fs::path folder = vm["problems"].as<std::string>(), out = vm["out"].as<std::string>();
         if (!fs::is_directory(folder))
             throw UsageError{"no problem folder '" + folder.string() + "'\n" + usage};
+        std::error_code status;
+        if (fs::exists(out, status) && !fs::is_directory(out, status))
+            throw UsageError{"--out '" + out.string() + "' exists and is not a folder\n" + usage};
         std::vector<fs::path> files;
         for (const auto &entry : fs::directory_iterator(folder))
             if (entry.is_regular_file() && entry.path().extension() == ".yaml" && isPlanningProblem(entry.path()))
@@ -311,7 +314,9 @@ namespace singularis::apps
                 pending.push_back(std::move(entry));
             }
         }
-        fs::create_directories(out);
+        fs::create_directories(out, status);
+        if (status || !fs::is_directory(out))
+            throw UsageError{"cannot create the folder '" + out.string() + "'" + (status ? ": " + status.message() : "")};
         // No simplification: the planners' own paths are compared, as in benchmarks/configs.
         const ompl::tools::Benchmark::Request request(timeLimit, 4096.0, runCount, 0.05, false, false, false);
         printHeader();

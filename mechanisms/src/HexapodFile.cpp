@@ -178,6 +178,8 @@ namespace singularis::mechanisms
         YamlReader in(path);
         const YAML::Node &root = file.root;
         in.map(root, "a hexapod file");
+        if (!root["hexapod"])
+            in.fail(root, "expected a hexapod file, with a 'hexapod:' section (docs/yaml-format.md §10); this one has none");
         in.checkKeys(root, {"name", "description", "constants", "hexapod", "planning"}, "a hexapod file");
         file.name = in.string(in.require(root, "name", "a hexapod file"), "'name'");
         if (const YAML::Node d = root["description"])

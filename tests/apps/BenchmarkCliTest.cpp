@@ -123,6 +123,13 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     fs::copy_file(std::string(SINGULARIS_MODELS_DIR) + "/sinusoid.yaml", dir + "/problems/sinusoid.yaml");
     const std::string command = "competition " + dir + "/problems --planners atlas_astar,RRTConnect@atlas --run-count 1 "
                                 "--time-limit 1 --out " + dir + "/out";
+    {
+        // --out naming a file, not a folder: a usage error, not an internal one.
+        std::ofstream(dir + "/a-file") << "x\n";
+        const auto r = runCli("competition " + dir + "/problems --planners atlas_astar --run-count 1 --out " + dir + "/a-file");
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find("exists and is not a folder"), std::string::npos) << r.err;
+    }
     const auto first = runCli(command);
     ASSERT_EQ(first.status, 0) << first.err;
     const std::string a = dir + "/out/sinusoid-plan@projected@atlas_astar.log";
