@@ -1,4 +1,5 @@
 #include "singularis/mechanisms/Formulation.h"
+#include "singularis/mechanisms/Hexapod.h"
 
 #include <atomic>
 #include <cmath>
@@ -96,7 +97,7 @@ namespace singularis::mechanisms
         }
         const double phi = std::atan2(R(1, 2), R(0, 2));
         const double gamma = std::atan2(R(2, 1), -R(2, 0));
-        return {phi, theta, std::remainder(phi + gamma, 2.0 * M_PI)};
+        return {phi, theta, wrapAngle(phi + gamma)};
     }
 
     Eigen::Matrix3d tiltTorsionRotation(double phi, double theta, double sigma)
@@ -113,8 +114,8 @@ namespace singularis::mechanisms
         {
             case NamedCoordinate::Type::Value:
                 return c.value.evaluate(q.data());
-            case NamedCoordinate::Type::Angle:
-                return std::atan2(c.sine.evaluate(q.data()), c.cosine.evaluate(q.data()));
+            case NamedCoordinate::Type::Angle:  // atan2 gives −π for a sine of −0: (−π, π] as documented
+                return wrapAngle(std::atan2(c.sine.evaluate(q.data()), c.cosine.evaluate(q.data())));
             case NamedCoordinate::Type::Orientation:
             {
                 Eigen::Matrix3d R;

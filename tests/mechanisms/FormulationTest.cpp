@@ -153,6 +153,31 @@ TEST(Formulation, PlanarJointAnglesAreRelativeAndCounterClockwise)
     EXPECT_NEAR(f.linkPose(2, c.q).translation().x(), std::cos(0.3), 1e-12);
 }
 
+TEST(Formulation, AJointAngleAtPiIsReportedAsPiNotMinusPi)
+{
+    // The 2R arm at A = π with the sine of link a's rotation exactly −0: atan2 says −π.
+    mechanisms::Mechanism m;
+    m.name = "2R";
+    m.links = {"ground", "a", "b"};
+    mechanisms::Joint A = joint("A", JointType::Revolute, 0, 1);
+    mechanisms::Joint B = joint("B", JointType::Revolute, 1, 2);
+    B.atFirst = {1.0, 0.0, 0.0};
+    m.joints = {A, B};
+    const mechanisms::JointFormulation f(m);
+    auto c = mechanisms::solveConfiguration(f, {{"A", M_PI}, {"B", 0.5}}, {});
+    ASSERT_TRUE(c.converged);
+    const int cosine = f.system().variableIndex("a.c"), sine = f.system().variableIndex("a.s");
+    ASSERT_GE(cosine, 0);
+    ASSERT_GE(sine, 0);
+    c.q[cosine] = -1.0;
+    c.q[sine] = -0.0;
+    EXPECT_EQ(f.coordinateValue(f.coordinateIndex("A"), c.q), M_PI);
+    // The torsion of a tilt-and-torsion triple too.
+    const Eigen::Vector3d b = mechanisms::tiltTorsionAngles(mechanisms::tiltTorsionRotation(0.3, 0.7, -M_PI));
+    EXPECT_GT(b[2], -M_PI);
+    EXPECT_NEAR(std::abs(b[2]), M_PI, 1e-12);
+}
+
 TEST(Formulation, SpatialJointAnglesFollowTheDocumentedReference)
 {
     // ground –A(z)– a –B– b, where B's axis is z in a but x in b: zero where C0 maps x_b onto z_a.
