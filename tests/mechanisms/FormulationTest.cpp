@@ -23,6 +23,20 @@ namespace
         j.second = second;
         return j;
     }
+
+    /** A serial 2R arm: ground –A– a –B– b, links of length 1 and 0.5 along their x axes. */
+    mechanisms::Mechanism twoRArm()
+    {
+        mechanisms::Mechanism m;
+        m.name = "2R";
+        m.links = {"ground", "a", "b"};
+        mechanisms::Joint A = joint("A", JointType::Revolute, 0, 1);
+        mechanisms::Joint B = joint("B", JointType::Revolute, 1, 2);
+        B.atFirst = {1.0, 0.0, 0.0};
+        m.joints = {A, B};
+        m.output = {mechanisms::Output::Type::Point, 2, {0.5, 0.0, 0.0}};
+        return m;
+    }
 }
 
 TEST(ThreeSlider, VelocityEquationIsTheDerivativeOfEq218)
@@ -135,16 +149,7 @@ TEST(Formulation, JointLimitsAddOneAuxiliaryAndOneEquationEach)
 
 TEST(Formulation, PlanarJointAnglesAreRelativeAndCounterClockwise)
 {
-    // A serial 2R arm: ground –A– a –B– b, links of length 1 and 0.5 along their x axes.
-    mechanisms::Mechanism m;
-    m.name = "2R";
-    m.links = {"ground", "a", "b"};
-    mechanisms::Joint A = joint("A", JointType::Revolute, 0, 1);
-    mechanisms::Joint B = joint("B", JointType::Revolute, 1, 2);
-    B.atFirst = {1.0, 0.0, 0.0};
-    m.joints = {A, B};
-    m.output = {mechanisms::Output::Type::Point, 2, {0.5, 0.0, 0.0}};
-    const mechanisms::JointFormulation f(m);
+    const mechanisms::JointFormulation f(twoRArm());
     const auto c = mechanisms::solveConfiguration(f, {{"A", 0.3}, {"B", 0.5}}, {});
     ASSERT_TRUE(c.converged);
     const auto out = f.coordinateValues(c.q, true);
@@ -156,14 +161,7 @@ TEST(Formulation, PlanarJointAnglesAreRelativeAndCounterClockwise)
 TEST(Formulation, AJointAngleAtPiIsReportedAsPiNotMinusPi)
 {
     // The 2R arm at A = π with the sine of link a's rotation exactly −0: atan2 says −π.
-    mechanisms::Mechanism m;
-    m.name = "2R";
-    m.links = {"ground", "a", "b"};
-    mechanisms::Joint A = joint("A", JointType::Revolute, 0, 1);
-    mechanisms::Joint B = joint("B", JointType::Revolute, 1, 2);
-    B.atFirst = {1.0, 0.0, 0.0};
-    m.joints = {A, B};
-    const mechanisms::JointFormulation f(m);
+    const mechanisms::JointFormulation f(twoRArm());
     auto c = mechanisms::solveConfiguration(f, {{"A", M_PI}, {"B", 0.5}}, {});
     ASSERT_TRUE(c.converged);
     const int cosine = f.system().variableIndex("a.c"), sine = f.system().variableIndex("a.s");
