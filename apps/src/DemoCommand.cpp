@@ -53,18 +53,19 @@ namespace singularis::apps
             throw UsageError{std::string("--time-limit must be positive\n") + usage};
         if (vm["threads"].as<int>() < 1)
             throw UsageError{std::string("--threads must be at least 1\n") + usage};
-        // The output folder, before the computation.
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::RNG::setSeed(1);
+        const planners::PlanningProblem problem = planners::loadPlanningProblem(vm["problem"].as<std::string>());
+        const mechanisms::Formulation &f = *problem.file.formulation;
+
+        // The output folder, after the input (a bad problem file leaves no folder behind) and
+        // before the computation.
         const std::filesystem::path dir = vm["out-dir"].as<std::string>();
         std::error_code error;
         std::filesystem::create_directories(dir, error);
         if (error || !std::filesystem::is_directory(dir))
             throw UsageError{"cannot create the folder '" + dir.string() + "'" + (error ? ": " + error.message() : "")};
         checkWritable((dir / "path.json").string());
-
-        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        ompl::RNG::setSeed(1);
-        const planners::PlanningProblem problem = planners::loadPlanningProblem(vm["problem"].as<std::string>());
-        const mechanisms::Formulation &f = *problem.file.formulation;
 
         // 1. The watched singularity set on the problem's slice (its `fixed` coordinates), Sect. 3.3.
         const mechanisms::SingularitySet set = watchedSet(problem);

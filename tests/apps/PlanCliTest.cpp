@@ -356,6 +356,10 @@ TEST(DemoCli, SinusoidSingularitiesAndAPathAroundThemInOnePicture)
 
     EXPECT_EQ(runCli("demo --sigma 0 --out-dir " + dir + "/bad").status, 2);
     EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+    // A bad problem file leaves no output folder behind either.
+    const std::string bad = sinusoidVariant("demo-bad", "epsilon: 0.25", "epsilon: -1");
+    EXPECT_EQ(runCli("demo --problem " + bad + " --out-dir " + dir + "/bad-problem").status, 2);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad-problem"));
 }
 
 TEST(PlanCli, CtrlCStopsThePlannerAndStillWritesThePathFile)
