@@ -38,8 +38,34 @@ namespace singularis::planners
             return out;
         }
 
-        /** Newton on (6.14), (6.15) and the given coordinates for u = (pose, ω), from `seed`. */
-        Eigen::VectorXd completePose(const mechanisms::YamlReader &in, const YAML::Node &node,
+        /** The pose constraints (6.14)–(6.15) must be independent at u: M's dimension is 6 + k
+            less their number. Fails at `where` (the pose equations, else 'fixed') otherwise. */
+        void requireIndependentPoseConstraints(const mechanisms::YamlReader &in, const YAML::Node &where,
+                                               const HexapodPlanningProblem &p, const Eigen::VectorXd &u,
+                                               const std::string &what)
+        {
+            const int n = static_cast<int>(u.size());
+            const int m = static_cast<int>(p.pose.fixed.size() + p.pose.equations.size());
+            Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+            int r = 0;
+            for (const auto &fixed : p.pose.fixed)
+                J(r++, fixed.first) = 1.0;
+            for (const solver::Expression &e : p.pose.equations)
+            {
+                for (int c = 0; c < n; ++c)
+                    J(r, c) = e.derivative(c).evaluate(u.data());
+                ++r;
+            }
+            const int rank = m == 0 ? 0 : static_cast<int>(Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(J).rank());
+            if (rank < m)
+                in.fail(where, "the pose constraints ('fixed' and 'pose_equations') are not independent: " +
+                                   std::to_string(m) + " equations of rank " + std::to_string(rank) +
+                                   " at the " + what + "; remove the redundant ones");
+        }
+
+        /** Newton on (6.14), (6.15) and the given coordinates for u = (pose, ω), from `seed`; the
+            pose constraints must be independent there (checked at `constraints`). */
+        Eigen::VectorXd completePose(const mechanisms::YamlReader &in, const YAML::Node &node, const YAML::Node &constraints,
                                      const HexapodPlanningProblem &p, const std::map<int, double> &given,
                                      Eigen::VectorXd u, const std::string &what)
         {
@@ -73,12 +99,15 @@ namespace singularis::planners
                 {
                     if (qr.rank() < n)
                         break;
+                    requireIndependentPoseConstraints(in, constraints, p, u, what);
                     return u;
                 }
                 u -= qr.solve(F);
                 if (!u.allFinite())
                     break;
             }
+            if (u.allFinite())
+                requireIndependentPoseConstraints(in, constraints, p, u, what);
             in.fail(node, "the " + what + " pose could not be completed from the pose constraints by Newton: give other "
                           "coordinates or a '" + what + "_seed' closer to it");
         }
@@ -188,6 +217,9 @@ namespace singularis::planners
                 const std::string text = in.string(equations[i], "a pose equation \"lhs = rhs\"");
                 p.pose.equations.push_back(
                     in.expression(equations[i], text, variables, "pose equation " + std::to_string(i + 1), true));
+                if (p.pose.equations.back().isConstant())
+                    in.fail(equations[i], "pose equation " + std::to_string(i + 1) +
+                                              " names no pose coordinate or pose parameter");
             }
         }
         const int k = static_cast<int>(p.pose.parameterNames.size());
@@ -261,7 +293,8 @@ namespace singularis::planners
             const std::map<int, double> given = values(in, node, names, what);
             for (const auto &[index, value] : given)
                 seed[index] = value;
-            (std::string(what) == "start" ? p.start : p.goal) = completePose(in, node, p, given, seed, what);
+            (std::string(what) == "start" ? p.start : p.goal) =
+                completePose(in, node, equations ? equations : planning["fixed"], p, given, seed, what);
         }
 
         // θ and σ are 2π-periodic (R depends on them through sines and cosines, Sect. 6.4): the

@@ -445,6 +445,24 @@ TEST(PlanCli, HexapodPlanningKeysAreValidated)
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find(bad + ":"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("unknown key 'sphere_ark'"), std::string::npos) << r.err;
+
+    // Pose equations that repeat 'fixed' or name no coordinate: the manifold would have the
+    // wrong dimension (a 0-chart "timeout" had followed).
+    for (const auto &[equation, expected] :
+         {std::pair<std::string, std::string>{"2*z = 500", "are not independent: 5 equations of rank 4 at the start"},
+          {"1 = 1", "pose equation 1 names no pose coordinate or pose parameter"}})
+    {
+        std::string robot = readText(singularis::test::modelPath("robocrane-rotation"));
+        const std::string at = "  start: {phi: 3.0";
+        robot.replace(robot.find(at), at.size(), "  pose_equations: [\"" + equation + "\"]\n" + at);
+        const std::string file = scratch("robocrane-redundant.yaml");
+        std::ofstream(file) << robot;
+        const CliRun redundant = runCli("plan " + file + " --out " + scratch("redundant.json"));
+        EXPECT_EQ(redundant.status, 2) << redundant.err;
+        EXPECT_NE(redundant.err.find(file + ":48:"), std::string::npos) << redundant.err;
+        EXPECT_NE(redundant.err.find(expected), std::string::npos) << redundant.err;
+        EXPECT_FALSE(std::filesystem::exists(scratch("redundant.json")));
+    }
 }
 
 TEST(PlanCli, HexapodSvgPlotsTheChosenCoordinatesAndBadInputWritesNothing)
