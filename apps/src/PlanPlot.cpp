@@ -94,12 +94,12 @@ namespace singularis::apps
         for (const auto &c : plot.centres)
             svg << "<circle cx=\"" << plane.px(c[0]) << "\" cy=\"" << plane.py(c[1]) << "\" r=\"1.5\"/>\n";
         svg << "</g>\n";
+        const auto wraps = [&plot](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
+            return (plot.xPeriodic && std::abs(b[0] - a[0]) > M_PI) || (plot.yPeriodic && std::abs(b[1] - a[1]) > M_PI);
+        };
         for (std::size_t first = 0; first < plot.path.size();)
         {
             std::size_t last = first + 1;
-            const auto wraps = [&plot](const Eigen::Vector2d &a, const Eigen::Vector2d &b) {
-                return (plot.xPeriodic && std::abs(b[0] - a[0]) > M_PI) || (plot.yPeriodic && std::abs(b[1] - a[1]) > M_PI);
-            };
             while (last < plot.path.size() && !wraps(plot.path[last - 1], plot.path[last]))
                 ++last;
             svg << "<polyline fill=\"none\" stroke=\"black\" stroke-width=\"2.5\" points=\"";

@@ -105,17 +105,27 @@ namespace singularis::planners
 
         // Sides (−1 inside, 0 on the hyperplane, 1 outside) and the new numbers of the kept
         // vertices, in their order (-1: dropped).
+        // Old vertices on the hyperplane join the new face: their lists grow by one, in place
+        // unless one would grow into the list of the next vertex before enough lists were dropped.
         ws.side.resize(count);
         ws.index.resize(count);
         ws.onPlane.clear();
         int kept = 0;
+        bool inPlace = true;
+        std::ptrdiff_t growth = 0;
         for (std::size_t i = 0; i < count; ++i)
         {
             const signed char side = d[i] > tolerance ? 1 : (d[i] < -tolerance ? -1 : 0);
             ws.side[i] = side;
             ws.index[i] = side > 0 ? -1 : kept++;
-            if (side == 0)
+            if (side > 0)
+                growth -= faceBegin_[i + 1] - faceBegin_[i];
+            else if (side == 0)
+            {
                 ws.onPlane.push_back(ws.index[i]);
+                inPlace = inPlace && growth < 0;
+                ++growth;
+            }
         }
 
         // One pass over the edges: a kept one is renumbered in place; one that crosses the
@@ -150,19 +160,7 @@ namespace singularis::planners
         edges_.resize(keptEdges);
         const std::size_t oldEdges = keptEdges;
 
-        // Drop the vertices outside, moving the kept ones down; the created ones follow. Old vertices
-        // on the hyperplane join the new face: their lists grow by one, in place unless one would
-        // grow into the list of the next vertex before enough lists were dropped.
-        bool inPlace = true;
-        std::ptrdiff_t growth = 0;
-        for (std::size_t i = 0; i < count && inPlace; ++i)
-            if (ws.side[i] > 0)
-                growth -= faceBegin_[i + 1] - faceBegin_[i];
-            else if (ws.side[i] == 0)
-            {
-                inPlace = growth < 0;
-                ++growth;
-            }
+        // Drop the vertices outside, moving the kept ones down; the created ones follow.
         const int *source = faces_.data();
         if (!inPlace)
         {
@@ -172,7 +170,6 @@ namespace singularis::planners
         }
         // Runs of kept vertices move with one copy each; a run ends after a vertex on the
         // hyperplane, whose list gains the new face. faceBegin_ is rewritten behind its reads.
-        std::size_t moved = 0;
         int write = 0, begin = faceBegin_[0];
         for (std::size_t i = 0; i < count;)
         {
@@ -185,6 +182,7 @@ namespace singularis::planners
             bool onPlane = false;
             while (j < count && ws.side[j] <= 0 && !onPlane)
                 onPlane = ws.side[j++] == 0;
+            const auto moved = static_cast<std::size_t>(ws.index[i]);  // the run's new place
             if (moved != i)
             {
                 std::copy(points_.data() + i * step, points_.data() + j * step, points_.data() + moved * step);
@@ -198,26 +196,25 @@ namespace singularis::planners
             for (std::size_t k = i; k < j; ++k)
                 faceBegin_[moved + (k - i) + 1] = faceBegin_[k + 1] + shift;
             write = end + shift;
-            moved += j - i;
             if (onPlane)
                 faces_[static_cast<std::size_t>(write++)] = face;
-            faceBegin_[moved] = write;
+            faceBegin_[moved + (j - i)] = write;
             begin = end;
             i = j;
         }
-        const std::size_t created = ws.onFace.size();
-        points_.resize(moved * step);
+        const std::size_t created = ws.onFace.size(), keptCount = static_cast<std::size_t>(kept);
+        points_.resize(keptCount * step);
         points_.insert(points_.end(), ws.createdPoints.begin(), ws.createdPoints.end());
-        blocked_.resize(moved);
-        blocked_.resize(moved + created, 0);
+        blocked_.resize(keptCount);
+        blocked_.resize(keptCount + created, 0);
         for (std::size_t k = 0; k < created; ++k)
         {
-            edges_.emplace_back(ws.onFace[k], static_cast<int>(moved + k));
-            ws.onFace[k] = static_cast<int>(moved + k);
+            edges_.emplace_back(ws.onFace[k], static_cast<int>(keptCount + k));
+            ws.onFace[k] = static_cast<int>(keptCount + k);
         }
         faces_.resize(static_cast<std::size_t>(write));
         faces_.insert(faces_.end(), ws.createdFaces.begin(), ws.createdFaces.end());
-        faceBegin_.resize(moved + 1);
+        faceBegin_.resize(keptCount + 1);
         for (const int createdEnd : ws.createdFaceEnd)
             faceBegin_.push_back(write + createdEnd);
         ws.onFace.insert(ws.onFace.end(), ws.onPlane.begin(), ws.onPlane.end());
