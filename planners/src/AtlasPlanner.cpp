@@ -1,6 +1,7 @@
 #include "singularis/planners/AtlasPlanner.h"
 
 #include <limits>
+#include <map>
 #include <queue>
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -186,8 +187,9 @@ namespace singularis::planners
         return ok;
     }
 
-    std::vector<int> AtlasPlanner::search(int start, int goal, const Eigen::VectorXd &xGoal, bool expand,
-                                          const ompl::base::PlannerTerminationCondition &ptc, bool &stopped)
+    /** The open heap H, the costs and the search tree of one best-first search (Algorithm 5.1),
+        kept while transitions found invalid are taken out of it (reopen). */
+    struct AtlasPlanner::SearchState
     {
         enum class Mark : unsigned char
         {
@@ -195,10 +197,29 @@ namespace singularis::planners
             Open,
             Closed
         };
+        using Entry = std::pair<double, int>;
+
         std::vector<double> G, f;
         std::vector<int> parent;
         std::vector<Mark> mark;
-        auto grow = [&](std::size_t n) {
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;  // H, a binary heap
+        /** Transitions refined and checked, with their states (ψ_i(c/2) and the centre of the
+            second chart last). */
+        std::map<std::pair<int, int>, std::vector<Eigen::VectorXd>> refined;
+        /** Set once a transition of a found path failed: from then on the transition into each
+            popped chart is refined before the chart is closed. */
+        bool checking = false;
+
+        SearchState(std::size_t charts, int start, double fStart)
+        {
+            grow(charts);
+            f[start] = fStart;
+            mark[start] = Mark::Open;
+            open.emplace(fStart, start);
+        }
+
+        void grow(std::size_t n)
+        {
             if (G.size() < n)
             {
                 G.resize(n, 0.0);
@@ -206,23 +227,70 @@ namespace singularis::planners
                 parent.resize(n, -1);
                 mark.resize(n, Mark::Unseen);
             }
-        };
-        using Entry = std::pair<double, int>;
-        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;  // H, a binary heap
+        }
 
-        const ompl::time::point began = ompl::time::now();
-        std::size_t reported = atlas_->chartCount();
-        stopped = false;
-        grow(atlas_->chartCount());
-        f[start] = heuristic(atlas_->chart(start).centre(), xGoal);
-        mark[start] = Mark::Open;
-        open.emplace(f[start], start);
-        while (!open.empty())
+        /** Opens j with cost g through `from` if that improves it. */
+        void relax(int j, int from, double g, double h)
         {
-            const auto [fi, i] = open.top();  // Algorithm 5.1, line 11: ExtractMin(H)
-            open.pop();
-            if (mark[i] == Mark::Closed || fi != f[i])
+            if (mark[j] == Mark::Unseen || g < G[j])
+            {
+                G[j] = g;
+                parent[j] = from;
+                f[j] = g + h;
+                mark[j] = Mark::Open;
+                open.emplace(f[j], j);
+            }
+        }
+    };
+
+    bool AtlasPlanner::refineTransition(int a, int b, std::vector<Eigen::VectorXd> &states,
+                                        const ompl::base::PlannerTerminationCondition &ptc) const
+    {
+        const Chart &ca = atlas_->chart(a);
+        const Chart &cb = atlas_->chart(b);
+        Eigen::VectorXd middle(ca.centre().size());
+        return atlas_->psi(a, 0.5 * ca.psiInverse(cb.centre()), middle) && refine(a, ca.centre(), middle, states, ptc) &&
+               refine(b, middle, cb.centre(), states, ptc);
+    }
+
+    std::vector<int> AtlasPlanner::search(SearchState &state, int goal, const Eigen::VectorXd &xGoal, bool expand,
+                                          const ompl::base::PlannerTerminationCondition &ptc, bool &stopped)
+    {
+        using Mark = SearchState::Mark;
+        std::vector<double> &G = state.G;
+        std::vector<int> &parent = state.parent;
+        std::vector<Mark> &mark = state.mark;
+        std::size_t reportedCharts = atlas_->chartCount();
+        ompl::time::point reportedAt = ompl::time::now();
+        auto report = [&] {
+            reportedCharts = atlas_->chartCount();
+            reportedAt = ompl::time::now();
+            progress_(reportedCharts, ompl::time::seconds(reportedAt - solveBegan_));
+        };
+        stopped = false;
+        for (unsigned pops = 1; !state.open.empty(); ++pops)
+        {
+            const auto [fi, i] = state.open.top();  // Algorithm 5.1, line 11: ExtractMin(H)
+            state.open.pop();
+            if (progress_ && pops % 256 == 0 && ompl::time::seconds(ompl::time::now() - reportedAt) >= 2.0)
+                report();  // no new charts for a while: transitions are being checked
+            if (mark[i] != Mark::Open || fi != state.f[i])
                 continue;  // a stale heap entry
+            if (state.checking && parent[i] >= 0 && !state.refined.count({parent[i], i}))
+            {
+                std::vector<Eigen::VectorXd> piece;
+                if (!refineTransition(parent[i], i, piece, ptc))
+                {
+                    if (ptc())
+                    {
+                        stopped = true;
+                        return {};
+                    }
+                    discard(state, parent[i], i, xGoal);
+                    continue;
+                }
+                state.refined.emplace(std::make_pair(parent[i], i), std::move(piece));
+            }
             if (i == goal)
             {
                 std::vector<int> path;
@@ -238,31 +306,22 @@ namespace singularis::planners
                     stopped = true;
                     return {};
                 }
-                grow(atlas_->chartCount());
+                state.grow(atlas_->chartCount());
                 progressCharts_ = atlas_->chartCount();
                 // A new chart may also neighbour charts closed earlier, whose costs are final:
                 // relax it from them too, so that the lazily growing graph is searched as if
                 // it had been there from the start.
                 for (std::size_t j = before; j < atlas_->chartCount(); ++j)
-                    for (int k : atlas_->chart(static_cast<int>(j)).neighbours())
-                        if (mark[k] == Mark::Closed && !greedy_ && atlas_->chart(static_cast<int>(j)).inDomain() &&
-                            !invalidTransitions_.count({k, static_cast<int>(j)}))
-                        {
-                            const double g = G[k] + cost_(atlas_->chart(k).centre(), atlas_->chart(static_cast<int>(j)).centre());
-                            if (mark[j] == Mark::Unseen || g < G[j])
-                            {
-                                G[j] = g;
-                                parent[j] = k;
-                                f[j] = g + heuristic(atlas_->chart(static_cast<int>(j)).centre(), xGoal);
-                                mark[j] = Mark::Open;
-                                open.emplace(f[j], static_cast<int>(j));
-                            }
-                        }
-                if (progress_ && atlas_->chartCount() >= reported + 1000)
                 {
-                    reported = atlas_->chartCount();
-                    progress_(reported, ompl::time::seconds(ompl::time::now() - began));
+                    const Chart &c = atlas_->chart(static_cast<int>(j));
+                    for (int k : c.neighbours())
+                        if (mark[k] == Mark::Closed && !greedy_ && c.inDomain() &&
+                            !invalidTransitions_.count({k, static_cast<int>(j)}))
+                            state.relax(static_cast<int>(j), k, G[k] + cost_(atlas_->chart(k).centre(), c.centre()),
+                                        heuristic(c.centre(), xGoal));
                 }
+                if (progress_ && atlas_->chartCount() >= reportedCharts + 1000)
+                    report();
             }
             mark[i] = Mark::Closed;  // line 21
             const Eigen::VectorXd &xi = atlas_->chart(i).centre();
@@ -271,25 +330,68 @@ namespace singularis::planners
                 if (mark[j] == Mark::Closed || !atlas_->chart(j).inDomain() || invalidTransitions_.count({i, j}))
                     continue;
                 const Eigen::VectorXd &xj = atlas_->chart(j).centre();
-                const double g = greedy_ ? 0.0 : G[i] + cost_(xi, xj);
-                if (mark[j] == Mark::Unseen || g < G[j])
-                {
-                    G[j] = g;
-                    parent[j] = i;
-                    f[j] = g + heuristic(xj, xGoal);
-                    mark[j] = Mark::Open;
-                    open.emplace(f[j], j);
-                }
+                state.relax(j, i, greedy_ ? 0.0 : G[i] + cost_(xi, xj), heuristic(xj, xGoal));
             }
         }
         return {};
     }
 
+    void AtlasPlanner::discard(SearchState &state, int from, int to, const Eigen::VectorXd &xGoal)
+    {
+        using Mark = SearchState::Mark;
+        invalidTransitions_.insert({from, to});
+        invalidTransitions_.insert({to, from});
+        // The subtree of `to` (whose parent transition was found invalid): the charts whose
+        // best path used that transition. Every other chart keeps its cost, which a removed
+        // transition cannot lower. A chart that is not closed has no subtree but itself.
+        std::vector<int> subtree{to};
+        if (state.mark[static_cast<std::size_t>(to)] == Mark::Closed)
+        {
+            const std::size_t n = state.mark.size();
+            constexpr unsigned char Unknown = 0, Inside = 1, Outside = 2;
+            std::vector<unsigned char> side(n, Unknown);
+            side[static_cast<std::size_t>(to)] = Inside;
+            std::vector<int> chain;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                int c = static_cast<int>(i);
+                while (c >= 0 && side[c] == Unknown)
+                {
+                    chain.push_back(c);
+                    c = state.parent[c];
+                }
+                const unsigned char found = c < 0 ? Outside : side[c];
+                for (int k : chain)
+                    side[k] = found;
+                if (found == Inside && static_cast<int>(i) != to)
+                    subtree.push_back(static_cast<int>(i));
+                chain.clear();
+            }
+        }
+        for (int j : subtree)
+        {
+            state.mark[j] = Mark::Unseen;
+            state.parent[j] = -1;
+            state.f[j] = std::numeric_limits<double>::infinity();  // its heap entries are stale
+        }
+        // Each reopens from its best closed neighbour outside the subtree, as A* would have it.
+        for (int j : subtree)
+        {
+            const Chart &c = atlas_->chart(j);
+            if (!c.inDomain())
+                continue;
+            for (int k : c.neighbours())
+                if (state.mark[k] == Mark::Closed && !invalidTransitions_.count({k, j}))
+                    state.relax(j, k, greedy_ ? 0.0 : state.G[k] + cost_(atlas_->chart(k).centre(), c.centre()),
+                                heuristic(c.centre(), xGoal));
+        }
+    }
+
     ompl::base::PlannerStatus AtlasPlanner::solve(const ompl::base::PlannerTerminationCondition &ptc)
     {
-        const ompl::time::point began = ompl::time::now();
+        solveBegan_ = ompl::time::now();
         const ompl::base::PlannerStatus status = plan(ptc);
-        solveSeconds_ = ompl::time::seconds(ompl::time::now() - began);
+        solveSeconds_ = ompl::time::seconds(ompl::time::now() - solveBegan_);
         return status;
     }
 
@@ -354,6 +456,10 @@ namespace singularis::planners
                 return ompl::base::PlannerStatus::INVALID_GOAL;
         }
 
+        // One search, resumed after each transition found invalid (reopen); the transitions
+        // already refined and checked keep their states.
+        std::unique_ptr<SearchState> state;
+        std::map<std::pair<int, int>, std::vector<Eigen::VectorXd>> refined;
         while (true)
         {
             bool stopped = false;
@@ -361,7 +467,10 @@ namespace singularis::planners
             if (startChart >= 0 && goalChart >= 0)
             {
                 const ompl::time::point began = ompl::time::now();
-                path = search(startChart, goalChart, xg, !fullAtlas_, ptc, stopped);
+                if (!state)
+                    state = std::make_unique<SearchState>(atlas_->chartCount(), startChart,
+                                                          heuristic(atlas_->chart(startChart).centre(), xg));
+                path = search(*state, goalChart, xg, !fullAtlas_, ptc, stopped);
                 searchSeconds_ += ompl::time::seconds(ompl::time::now() - began);
             }
             if (stopped)
@@ -387,13 +496,20 @@ namespace singularis::planners
             std::pair<int, int> failed{-1, -1};
             for (std::size_t k = 0; ok && k + 1 < path.size(); ++k)
             {
-                const Chart &a = atlas_->chart(path[k]);
-                const Chart &b = atlas_->chart(path[k + 1]);
-                Eigen::VectorXd middle(a.centre().size());
-                ok = atlas_->psi(path[k], 0.5 * a.psiInverse(b.centre()), middle) &&
-                     refine(path[k], a.centre(), middle, states, ptc) && refine(path[k + 1], middle, b.centre(), states, ptc);
-                if (!ok)
-                    failed = {path[k], path[k + 1]};
+                const std::pair<int, int> transition{path[k], path[k + 1]};
+                auto known = state->refined.find(transition);
+                if (known == state->refined.end())
+                {
+                    std::vector<Eigen::VectorXd> piece;
+                    ok = refineTransition(path[k], path[k + 1], piece, ptc);
+                    if (!ok)
+                    {
+                        failed = transition;
+                        break;
+                    }
+                    known = state->refined.emplace(transition, std::move(piece)).first;
+                }
+                states.insert(states.end(), known->second.begin(), known->second.end());
             }
             if (ok)
                 ok = refine(path.back(), atlas_->chart(path.back()).centre(), xg, states, ptc);
@@ -407,6 +523,7 @@ namespace singularis::planners
                 goalChart = atlas_->addChart(xg);
                 if (goalChart < 0)
                     return ompl::base::PlannerStatus::INVALID_GOAL;
+                state.reset();
                 continue;
             }
             if (!ok && failed.first < 0)
@@ -416,8 +533,8 @@ namespace singularis::planners
             }
             if (!ok)
             {
-                invalidTransitions_.insert(failed);
-                invalidTransitions_.insert({failed.second, failed.first});
+                discard(*state, failed.first, failed.second, xg);
+                state->checking = true;
                 continue;
             }
             if (states.size() == 1)

@@ -1,6 +1,10 @@
 // Algorithm 5.1 on the book's case studies (Sect. 5.4).
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <queue>
+#include <type_traits>
+
 #include <ompl/util/Console.h>
 
 #include "PlanningTestUtils.h"
@@ -328,4 +332,86 @@ TEST_F(AtlasAStar, AGoalInTheStartChartBehindAWallGetsItsOwnChart)
     EXPECT_LT(c.maxResidual, 1e-8);
     EXPECT_EQ(c.offBranch, 0);
     EXPECT_LT((states.back() - constraint->lift(qg)).norm(), 1e-9);
+}
+
+namespace
+{
+    /** The sinusoid's query with a thin wall (thinner than the charts' spacing, so that charts
+        lie on both sides of it) across the band around the ring, through the point where the
+        unobstructed path crosses q2 = 0 (q3 ≈ −3.60): transitions across the wall must fail
+        their refinement and be discarded, and the path must go past the wall's end. */
+    /** The cost (5.15) of the shortest chart path from `start` to `goal` in the final chart graph,
+        without the discarded transitions and the charts outside D (Dijkstra). */
+    double shortestChartPathCost(const planners::AtlasPlanner &planner, int start, int goal)
+    {
+        const planners::Atlas &atlas = *planner.atlas();
+        std::vector<double> cost(atlas.chartCount(), std::numeric_limits<double>::infinity());
+        using Entry = std::pair<double, int>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+        cost[start] = 0.0;
+        open.emplace(0.0, start);
+        while (!open.empty())
+        {
+            const auto [c, i] = open.top();
+            open.pop();
+            if (c > cost[i])
+                continue;
+            for (int j : atlas.chart(i).neighbours())
+            {
+                const double g = c + (atlas.chart(i).centre() - atlas.chart(j).centre()).norm();
+                if (atlas.chart(j).inDomain() && !planner.transitionDiscarded(i, j) && g < cost[j])
+                {
+                    cost[j] = g;
+                    open.emplace(g, j);
+                }
+            }
+        }
+        return cost[goal];
+    }
+
+    template <typename Planner>
+    void expectThePathGoesPastTheThinWall()
+    {
+        planners::PlanningProblem problem;
+        auto [context, planner] = bundledProblem<Planner>("sinusoid-plan", problem);
+        const auto inWall = [](const Eigen::VectorXd &x) { return std::abs(x[1]) < 0.05 && x[2] > -3.66 && x[2] < -3.40; };
+        const ompl::base::StateValidityCheckerPtr checker = context.setup->getSpaceInformation()->getStateValidityChecker();
+        context.setup->setStateValidityChecker([checker, inWall](const ompl::base::State *s) {
+            return checker->isValid(s) && !inWall(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+        });
+        ASSERT_EQ(context.setup->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        EXPECT_GT(planner->discardedTransitionCount(), 0u);
+        const std::vector<Eigen::VectorXd> states = test::pathStates(context.setup->getSolutionPath());
+        expectSingularityFree(problem, context, states);
+        int crossings = 0;
+        for (std::size_t k = 0; k < states.size(); ++k)
+        {
+            EXPECT_FALSE(inWall(states[k])) << states[k].transpose();
+            if (k > 0 && states[k - 1][1] * states[k][1] <= 0.0)
+            {
+                ++crossings;
+                EXPECT_TRUE(states[k][2] <= -3.66 || states[k][2] >= -3.40) << states[k].transpose();
+            }
+        }
+        EXPECT_GE(crossings, 1);
+        if constexpr (std::is_same_v<Planner, planners::AtlasAStar>)
+        {
+            // A* resumed after each discarded transition still returns a shortest chart path.
+            const std::vector<int> &charts = planner->chartPath();
+            double cost = 0.0;
+            for (std::size_t k = 0; k + 1 < charts.size(); ++k)
+                cost += (planner->atlas()->chart(charts[k]).centre() - planner->atlas()->chart(charts[k + 1]).centre()).norm();
+            EXPECT_NEAR(cost, shortestChartPathCost(*planner, charts.front(), charts.back()), 1e-9 * cost);
+        }
+    }
+}
+
+TEST_F(AtlasAStar, TransitionsThroughAThinWallAreDiscardedAndTheSearchGoesOnAroundIt)
+{
+    expectThePathGoesPastTheThinWall<planners::AtlasAStar>();
+}
+
+TEST_F(AtlasGBF, TransitionsThroughAThinWallAreDiscardedAndTheSearchGoesOnAroundIt)
+{
+    expectThePathGoesPastTheThinWall<planners::AtlasGBF>();
 }

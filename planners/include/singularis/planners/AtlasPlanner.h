@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <ompl/base/Planner.h>
 #include <ompl/base/SolutionNonExistenceProof.h>
+#include <ompl/util/Time.h>
 
 #include "singularis/planners/Atlas.h"
 
@@ -49,7 +50,8 @@ namespace singularis::planners
         its neighbours are relaxed with f = G + H_ST (A*) or f = H_ST (greedy). The chart path is
         refined: densified so that consecutive states are at most δ apart, each projected onto M
         by the ψ of the chart that owns the segment, and checked (constraint satisfied, in D,
-        valid). A transition whose refinement fails is discarded and the search repeated. If no
+        valid). A transition whose refinement fails is discarded and the search resumed, with the
+        charts whose best path used it reopened. If no
         open chart is left the status is ABORT with noPathProved() true and an AtlasClosedProof on
         the problem definition — "no path at this resolution", not a timeout; the time limit and
         max_charts give TIMEOUT.
@@ -135,13 +137,24 @@ namespace singularis::planners
         {
             return atlas_.get();
         }
+        /** Transitions between neighbouring charts whose refinement failed, taken out of the
+            atlas graph (they are kept with the atlas). */
+        std::size_t discardedTransitionCount() const
+        {
+            return invalidTransitions_.size() / 2;
+        }
+        bool transitionDiscarded(int from, int to) const
+        {
+            return invalidTransitions_.count({from, to}) > 0;
+        }
         /** Charts of the last solution, start to goal. */
         const std::vector<int> &chartPath() const
         {
             return chartPath_;
         }
 
-        /** Called about every 1000 new charts with the chart count and the elapsed seconds. */
+        /** Called about every 1000 new charts, and every 2 s while the search goes on without new
+            charts (checking transitions), with the chart count and the seconds since solve() began. */
         void setProgressCallback(std::function<void(std::size_t, double)> callback)
         {
             progress_ = std::move(callback);
@@ -155,11 +168,20 @@ namespace singularis::planners
         std::unique_ptr<Atlas> makeAtlas() const;
         /** solve() without its timing. */
         ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition &ptc);
-        /** Best-first search from chart `start` to chart `goal` (Algorithm 5.1, lines 4–31); expands
-            popped charts when `expand`. Returns the chart path, empty when the open set ran out;
-            sets `stopped` when ptc or max_charts interrupted it. */
-        std::vector<int> search(int start, int goal, const Eigen::VectorXd &xGoal, bool expand,
+        struct SearchState;
+        /** Best-first search to chart `goal` from where `state` stands (Algorithm 5.1, lines 4–31);
+            expands popped charts when `expand`. Returns the chart path, empty when the open set ran
+            out; sets `stopped` when ptc or max_charts interrupted it. */
+        std::vector<int> search(SearchState &state, int goal, const Eigen::VectorXd &xGoal, bool expand,
                                 const ompl::base::PlannerTerminationCondition &ptc, bool &stopped);
+        /** Takes the transition from → to, found invalid, out of the atlas graph and the search:
+            the charts whose best path used it are reopened from their best closed neighbours, the
+            others keep their costs (a removed transition cannot lower them). */
+        void discard(SearchState &state, int from, int to, const Eigen::VectorXd &xGoal);
+        /** Appends the refined, checked states from the centre of chart a through ψ_a(c/2) to the
+            centre of its neighbour b; false if one fails or ptc stops the refinement. */
+        bool refineTransition(int a, int b, std::vector<Eigen::VectorXd> &states,
+                              const ompl::base::PlannerTerminationCondition &ptc) const;
         /** Appends the refined, checked states of the segment to `states`; false if one fails or
             ptc stops the refinement. */
         bool refine(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &to, std::vector<Eigen::VectorXd> &states,
@@ -188,6 +210,7 @@ namespace singularis::planners
         bool noPathProved_ = false;
         double searchSeconds_ = 0.0;
         double solveSeconds_ = 0.0;
+        ompl::time::point solveBegan_;
         std::atomic<std::size_t> progressCharts_{0};  ///< read by OMPL's progress thread
         mutable std::vector<ompl::base::State *> dataStates_;  ///< chart centres lent to PlannerData
     };
