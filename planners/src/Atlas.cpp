@@ -9,24 +9,31 @@
 
 namespace singularis::planners
 {
-    /** The k-d tree over chart centres (nanoflann, dynamic: centres are added one at a time). */
+    /** The k-d tree over chart centres (nanoflann, dynamic: centres are added one at a time). The
+        centres are copied into one array, and a point's squared distance stops growing once it
+        exceeds the squared search radius: a point beyond the radius is not reported anyway, and
+        most points a search visits in a high-dimensional ambient space are far beyond it. */
     class Atlas::CentreIndex
     {
     public:
         /** `capacity` (the chart limit) sets the number of sub-trees nanoflann prepares, log2 of it. */
-        CentreIndex(const std::vector<Chart> &charts, int dimension, std::size_t capacity)
-          : dataset_{charts}, tree_(dimension, dataset_, nanoflann::KDTreeSingleIndexAdaptorParams(16), capacity)
+        CentreIndex(int dimension, std::size_t capacity)
+          : dataset_{static_cast<std::size_t>(dimension), {}, 0.0}
+          , tree_(dimension, dataset_, nanoflann::KDTreeSingleIndexAdaptorParams(16), capacity)
         {
         }
 
-        void add(std::size_t i)
+        void add(const Eigen::VectorXd &centre)
         {
-            tree_.addPoints(static_cast<uint32_t>(i), static_cast<uint32_t>(i));
+            dataset_.points.insert(dataset_.points.end(), centre.data(), centre.data() + centre.size());
+            const auto i = static_cast<uint32_t>(dataset_.kdtree_get_point_count() - 1);
+            tree_.addPoints(i, i);
         }
 
         /** Charts with a centre within `radius` of x, nearest first when `sorted`. */
         void search(const double *x, double radius, std::vector<int> &out, bool sorted) const
         {
+            dataset_.bound = radius * radius;
             nanoflann::RadiusResultSet<double, uint32_t> result(radius * radius, found_);
             tree_.findNeighbors(result, x, nanoflann::SearchParams(32, 0.0f, false));
             if (sorted)
@@ -39,14 +46,17 @@ namespace singularis::planners
     private:
         struct Dataset
         {
-            const std::vector<Chart> &charts;
+            std::size_t dimension;
+            std::vector<double> points;  ///< the centres, one after the other
+            mutable double bound = 0.0;  ///< the squared radius of the running search
+
             std::size_t kdtree_get_point_count() const
             {
-                return charts.size();
+                return points.size() / dimension;
             }
             double kdtree_get_pt(std::size_t i, std::size_t d) const
             {
-                return charts[i].centre()[static_cast<Eigen::Index>(d)];
+                return points[i * dimension + d];
             }
             template <class Box>
             bool kdtree_get_bbox(Box &) const
@@ -54,8 +64,40 @@ namespace singularis::planners
                 return false;
             }
         };
-        using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, Dataset>, Dataset,
-                                                                 -1, uint32_t>;
+        /** nanoflann's squared Euclidean metric, summed in blocks of 8 coordinates and stopped
+            after the first block that exceeds the bound (the result then exceeds it too). */
+        struct Metric
+        {
+            using ElementType = double;
+            using DistanceType = double;
+            const Dataset &data;
+
+            explicit Metric(const Dataset &dataset) : data(dataset)
+            {
+            }
+            double evalMetric(const double *a, uint32_t b, std::size_t size) const
+            {
+                const double *p = data.points.data() + static_cast<std::size_t>(b) * data.dimension;
+                double sum = 0.0;
+                std::size_t i = 0;
+                for (; i + 8 <= size; i += 8)
+                {
+                    for (std::size_t k = i; k < i + 8; ++k)
+                        sum += (a[k] - p[k]) * (a[k] - p[k]);
+                    if (sum > data.bound)
+                        return sum;
+                }
+                for (; i < size; ++i)
+                    sum += (a[i] - p[i]) * (a[i] - p[i]);
+                return sum;
+            }
+            template <typename U, typename V>
+            double accum_dist(const U a, const V b, std::size_t) const
+            {
+                return (a - b) * (a - b);
+            }
+        };
+        using Tree = nanoflann::KDTreeSingleIndexDynamicAdaptor<Metric, Dataset, -1, uint32_t>;
         Dataset dataset_;
         Tree tree_;
         mutable std::vector<std::pair<uint32_t, double>> found_;
@@ -73,7 +115,7 @@ namespace singularis::planners
         if (!(parameters_.radius > 0.0) || !(parameters_.epsilon > 0.0) || !(parameters_.alpha > 0.0) ||
             !(parameters_.alpha < M_PI / 2.0))
             throw std::invalid_argument("the atlas needs r > 0, epsilon > 0 and 0 < alpha < pi/2");
-        index_ = std::make_unique<CentreIndex>(charts_, ambient_, std::max<std::size_t>(parameters_.maxCharts, 2));
+        index_ = std::make_unique<CentreIndex>(ambient_, std::max<std::size_t>(parameters_.maxCharts, 2));
         newtonMatrix_.resize(ambient_, ambient_);
         newtonRhs_.resize(ambient_);
         newtonStep_.resize(ambient_);
@@ -147,7 +189,7 @@ namespace singularis::planners
     {
         const int j = static_cast<int>(charts_.size());
         charts_.emplace_back(x, std::move(basis), parameters_.radius, inDomain(x));
-        index_->add(static_cast<std::size_t>(j));
+        index_->add(charts_.back().centre());
         // Candidate neighbours: centres within 2r, the balls of both charts may intersect.
         index_->search(charts_.back().centre().data(), 2.0 * parameters_.radius, near_, false);
         for (int i : near_)
