@@ -47,6 +47,7 @@ namespace singularis::apps
             planners::makeHexapodPlanningContext(problem, spaceType(ours ? "projected" : problem.space));
         const ompl::base::PlannerPtr planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
         planners::configureHexapodPlanner(*planner, problem);
+        showProgress(*planner);
         context.setup->setPlanner(planner);
         context.setup->setup();
         std::cerr << "plan: " << problem.file.name << " with " << plannerName << " (manifold dimension "

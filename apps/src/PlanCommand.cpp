@@ -329,6 +329,14 @@ namespace singularis::apps
         return "unknown planner '" + name + "' (known: " + known + ")";
     }
 
+    void showProgress(ompl::base::Planner &planner)
+    {
+        if (auto *atlasPlanner = dynamic_cast<planners::AtlasPlanner *>(&planner))
+            atlasPlanner->setProgressCallback([](std::size_t charts, double seconds) {
+                std::cerr << "plan: " << charts << " charts, " << seconds << " s\n";
+            });
+    }
+
     void checkFilePlanner(const std::string &file, const planners::PlannerSettings &settings)
     {
         const std::string message = unknownPlannerMessage(settings.planner);
@@ -351,11 +359,8 @@ namespace singularis::apps
         const planners::PlanningContext &context = run.context;
         run.planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
         planners::configurePlanner(*run.planner, problem, context);
-        auto *atlasPlanner = dynamic_cast<planners::AtlasPlanner *>(run.planner.get());
-        if (atlasPlanner)
-            atlasPlanner->setProgressCallback([](std::size_t charts, double seconds) {
-                std::cerr << "plan: " << charts << " charts, " << seconds << " s\n";
-            });
+        showProgress(*run.planner);
+        const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(run.planner.get());
         context.setup->setPlanner(run.planner);
         context.setup->setup();
         std::cerr << "plan: " << problem.file.name << " with " << plannerName << " (manifold dimension "

@@ -41,9 +41,9 @@ namespace singularis::apps
         const planners::Atlas *atlas() const;
     };
 
-    /** Runs `plannerName` (`atlas_astar`, `atlas_gbf` or `ompl:NAME`, from the plugin registry) on
-        the problem for at most `timeLimit` seconds, or until `*interrupt` is raised, with progress
-        on stderr. Throws UsageError for an unknown planner. */
+    /** An atlas planner reports its chart count on stderr about every 1000 charts ("plan: N
+        charts, T s"); other planners are left as they are. */
+    void showProgress(ompl::base::Planner &planner);
     /** The plugin name of a planner given as a plugin name or as ompl:NAME. */
     std::string registeredPlannerName(const std::string &name);
 
@@ -55,6 +55,9 @@ namespace singularis::apps
         `planner` key. */
     void checkFilePlanner(const std::string &file, const planners::PlannerSettings &settings);
 
+    /** Runs `plannerName` (`atlas_astar`, `atlas_gbf` or `ompl:NAME`, from the plugin registry) on
+        the problem for at most `timeLimit` seconds, or until `*interrupt` is raised, with progress
+        on stderr. Throws UsageError for an unknown planner. */
     PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
                        const std::atomic<bool> *interrupt = nullptr);
 
