@@ -119,7 +119,7 @@ namespace singularis::apps
             if (which == benchmarking::SavePaths::None || result.paths.empty())
                 return;
             const fs::path folder = fs::path(log).replace_extension(".paths");
-            fs::create_directories(folder);
+            createFolder(folder.string());
             for (const auto &path : result.paths)
             {
                 if (which == benchmarking::SavePaths::Shortest)
@@ -314,9 +314,7 @@ namespace singularis::apps
                 pending.push_back(std::move(entry));
             }
         }
-        fs::create_directories(out, status);
-        if (status || !fs::is_directory(out))
-            throw UsageError{"cannot create the folder '" + out.string() + "'" + (status ? ": " + status.message() : "")};
+        createFolder(out.string());
         // No simplification: the planners' own paths are compared, as in benchmarks/configs.
         const ompl::tools::Benchmark::Request request(timeLimit, 4096.0, runCount, 0.05, false, false, false);
         printHeader();

@@ -61,10 +61,7 @@ namespace singularis::apps
         // The output folder, after the input (a bad problem file leaves no folder behind) and
         // before the computation.
         const std::filesystem::path dir = vm["out-dir"].as<std::string>();
-        std::error_code error;
-        std::filesystem::create_directories(dir, error);
-        if (error || !std::filesystem::is_directory(dir))
-            throw UsageError{"cannot create the folder '" + dir.string() + "'" + (error ? ": " + error.message() : "")};
+        createFolder(dir.string());
         checkWritable((dir / "path.json").string());
 
         // 1. The watched singularity set on the problem's slice (its `fixed` coordinates), Sect. 3.3.

@@ -75,6 +75,14 @@ namespace singularis::apps
             throw UsageError{"cannot write '" + path + "': no writable folder '" + folder.string() + "'"};
     }
 
+    void createFolder(const std::string &path)
+    {
+        std::error_code status;
+        std::filesystem::create_directories(path, status);
+        if (status || !std::filesystem::is_directory(path))
+            throw UsageError{"cannot create the folder '" + path + "'" + (status ? ": " + status.message() : "")};
+    }
+
     void checkOutputs(const std::vector<std::string> &paths)
     {
         for (std::size_t i = 0; i < paths.size(); ++i)

@@ -20,6 +20,10 @@ namespace singularis::apps
         is missing or not writable, or it is a folder itself. */
     void checkWritable(const std::string &path);
 
+    /** Creates the output folder `path` (and its parents) unless it exists; throws UsageError
+        "cannot create the folder ..." when it cannot. */
+    void createFolder(const std::string &path);
+
     /** checkWritable() for each of a run's outputs, which must also be different files. */
     void checkOutputs(const std::vector<std::string> &paths);
 

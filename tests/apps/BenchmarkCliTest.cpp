@@ -129,6 +129,11 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
         const auto r = runCli("competition " + dir + "/problems --planners atlas_astar --run-count 1 --out " + dir + "/a-file");
         EXPECT_EQ(r.status, 2) << r.err;
         EXPECT_NE(r.err.find("exists and is not a folder"), std::string::npos) << r.err;
+        // --out below a file: the folder cannot be made.
+        const auto below = runCli("competition " + dir + "/problems --planners atlas_astar --run-count 1 --out " + dir +
+                                  "/a-file/out");
+        EXPECT_EQ(below.status, 2) << below.err;
+        EXPECT_NE(below.err.find("cannot create the folder '" + dir + "/a-file/out'"), std::string::npos) << below.err;
     }
     const auto first = runCli(command);
     ASSERT_EQ(first.status, 0) << first.err;

@@ -360,6 +360,11 @@ TEST(DemoCli, SinusoidSingularitiesAndAPathAroundThemInOnePicture)
     const std::string bad = sinusoidVariant("demo-bad", "epsilon: 0.25", "epsilon: -1");
     EXPECT_EQ(runCli("demo --problem " + bad + " --out-dir " + dir + "/bad-problem").status, 2);
     EXPECT_FALSE(std::filesystem::exists(dir + "/bad-problem"));
+    // An output folder that cannot be made (below a file) is named in a usage error.
+    std::ofstream(dir + "/a-file") << "x\n";
+    const CliRun below = runCli("demo --out-dir " + dir + "/a-file/out");
+    EXPECT_EQ(below.status, 2);
+    EXPECT_NE(below.err.find("cannot create the folder '" + dir + "/a-file/out'"), std::string::npos) << below.err;
 }
 
 TEST(PlanCli, CtrlCStopsThePlannerAndStillWritesThePathFile)
