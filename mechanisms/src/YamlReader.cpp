@@ -130,15 +130,20 @@ namespace singularis::mechanisms
         return value;
     }
 
+    bool YamlReader::positiveInfinity(const YAML::Node &node) const
+    {
+        static const std::set<std::string> spellings = {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF"};
+        return node.IsScalar() && spellings.count(node.Scalar()) > 0;
+    }
+
     double YamlReader::number(const YAML::Node &node, const std::string &what) const
     {
         if (!node.IsScalar())
             fail(node, "expected " + what + " as a number");
         const std::string text = node.Scalar();
-        static const std::set<std::string> nonFinite = {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF",
-                                                        "-.inf", "-.Inf", "-.INF", "+.inf", "+.Inf", "+.INF",
-                                                        "nan", "NaN", "inf", "-inf", "+inf", "Infinity", "-Infinity"};
-        if (nonFinite.count(text))
+        static const std::set<std::string> otherNonFinite = {".nan", ".NaN", ".NAN", "-.inf", "-.Inf", "-.INF", "nan",
+                                                             "NaN",  "inf",  "-inf", "+inf",  "Infinity", "-Infinity"};
+        if (positiveInfinity(node) || otherNonFinite.count(text))
             fail(node, "expected " + what + " as a finite number, got '" + text + "'");
         char *end = nullptr;
         const double v = std::strtod(text.c_str(), &end);

@@ -33,11 +33,8 @@ namespace singularis::planners
         if (const YAML::Node n = planning["time_limit"])
         {
             // YAML's infinity, as --time-limit inf: no limit.
-            const std::string text = n.IsScalar() ? n.Scalar() : std::string();
-            const bool infinite = text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf" ||
-                                  text == "+.Inf" || text == "+.INF";
-            settings.timeLimit = infinite ? std::numeric_limits<double>::infinity()
-                                          : readPositive(in, n, "'time_limit' (seconds, or .inf)");
+            settings.timeLimit = in.positiveInfinity(n) ? std::numeric_limits<double>::infinity()
+                                                        : readPositive(in, n, "'time_limit' (seconds, or .inf)");
         }
         if (const YAML::Node n = planning["r"])
             settings.radius = readPositive(in, n, "'r'");

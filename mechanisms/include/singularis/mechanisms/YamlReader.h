@@ -40,6 +40,9 @@ namespace singularis::mechanisms
             (generated names such as `J.t` contain a dot, so they never clash with a user's). */
         std::string identifier(const YAML::Node &node, const std::string &what) const;
         bool boolean(const YAML::Node &node, const std::string &what) const;
+        /** The node is YAML's positive infinity (.inf or +.inf, spelt .inf, .Inf or .INF), which
+            number() rejects: for limits that may be left open. */
+        bool positiveInfinity(const YAML::Node &node) const;
         /** A finite number: a literal or an expression of the constants and pi. */
         double number(const YAML::Node &node, const std::string &what) const;
         /** A positive integer. */
