@@ -222,7 +222,7 @@ namespace singularis::benchmarking
                     instance->label = e.value;
                 }
                 else
-                    instance->parameters.push_back({parameter, e.value, e.line, e.column});
+                    instance->parameters.push_back({parameter, e.value, e.line, e.column, e.line, e.column});
             }
             else
                 fail(e, path, "unknown section [" + e.section + "] (expected [problem], [benchmark] or [planner])");

@@ -73,7 +73,8 @@ namespace singularis::planners
                     in.fail(kv.first, "'" + name + "' is given both in 'planning' and in 'parameters'");
                 if (!kv.second.IsScalar())
                     in.fail(kv.second, "expected the value of planner parameter '" + name + "' as a scalar");
-                settings.parameters.push_back({name, kv.second.Scalar(), kv.second.Mark().line + 1, kv.second.Mark().column + 1});
+                settings.parameters.push_back({name, kv.second.Scalar(), kv.second.Mark().line + 1, kv.second.Mark().column + 1,
+                                               kv.first.Mark().line + 1, kv.first.Mark().column + 1});
             }
         }
     }

@@ -123,7 +123,7 @@ namespace singularis::planners
         for (const PlannerParameter &p : parameters)
         {
             if (!planner.params().hasParam(p.name))
-                throw mechanisms::InputError(file, p.line, p.column,
+                throw mechanisms::InputError(file, p.nameLine, p.nameColumn,
                                              "planner " + planner.getName() + " has no parameter '" + p.name + "'");
             bool accepted = false;
             try

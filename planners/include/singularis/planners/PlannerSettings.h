@@ -11,13 +11,16 @@
 
 namespace singularis::planners
 {
-    /** A planner parameter given by name in `planning: parameters:`, with where it was written. */
+    /** A planner parameter given by name in `planning: parameters:`, with where its value and its
+        name were written. */
     struct PlannerParameter
     {
         std::string name;
         std::string value;
         int line = 0;
         int column = 0;
+        int nameLine = 0;
+        int nameColumn = 0;
     };
 
     /** The planner keys of a `planning:` section shared by mechanism and hexapod problems
