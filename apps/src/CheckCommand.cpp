@@ -6,9 +6,12 @@
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "PlanCommand.h"
 #include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/JointFormulation.h"
 #include "singularis/mechanisms/MechanismFile.h"
+#include "singularis/planners/HexapodPlanning.h"
+#include "singularis/planners/PlanningProblem.h"
 
 namespace po = boost::program_options;
 
@@ -34,6 +37,14 @@ namespace singularis::apps
         {
             const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(path);
             const mechanisms::Hexapod &h = file.hexapod;
+            // The whole planning section, as `singularis plan` reads it, before anything is printed.
+            std::string planning;
+            if (file.root["planning"])
+            {
+                const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(path);
+                checkFilePlanner(path, problem);
+                planning = "planning: ok (planner " + problem.planner + "; start and goal wrench-feasible)\n";
+            }
             const char *frames[] = {"base", "platform", "com"};
             const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ");
             std::cout << "mechanism: " << file.name << " (hexapod, "
@@ -46,6 +57,8 @@ namespace singularis::apps
             std::cout << "wrench: center (" << h.wrench.center.transpose().format(vector) << "), frame "
                       << frames[static_cast<int>(h.wrench.frame)] << "\n";
             std::cout << "navigation manifold: 84 equations in 90 variables (6.13), dimension 6\n";
+            if (!planning.empty())
+                std::cout << planning;
             std::cout << "status: ok\n";
             return 0;
         }
@@ -61,6 +74,14 @@ namespace singularis::apps
             return checkHexapod(vm["file"].as<std::string>());
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         const mechanisms::MobilityReport report = mechanisms::checkMobility(file);
+        // The whole planning section, as `singularis plan` reads it, before anything is printed.
+        std::string planning;
+        if (file.root["planning"])
+        {
+            const planners::PlanningProblem problem = planners::loadPlanningProblem(file.path);
+            checkFilePlanner(file.path, problem);
+            planning = "planning: ok (planner " + problem.planner + "; start and goal assembled)\n";
+        }
         const mechanisms::Formulation &f = *file.formulation;
         const auto *joint = dynamic_cast<const mechanisms::JointFormulation *>(&f);
 
@@ -114,6 +135,7 @@ namespace singularis::apps
             std::cout << "status: no assembly\n";
             return 1;
         }
+        std::cout << planning;
         std::cout << "status: ok\n";
         return 0;
     }
