@@ -32,19 +32,25 @@ namespace singularis::apps
 
     namespace
     {
+        /** A problem file's planning section, read whole as `singularis plan` reads it (an input
+            error if bad) before anything is printed: its summary line, empty without the section. */
+        template <typename Load>
+        std::string planningSummary(const YAML::Node &root, const std::string &path, Load load, const std::string &checked)
+        {
+            if (!root["planning"])
+                return {};
+            const auto problem = load(path);
+            checkFilePlanner(path, problem);
+            return "planning: ok (planner " + problem.planner + "; start and goal " + checked + ")\n";
+        }
+
         /** The summary of a hexapod file (Sect. 6.1). */
         int checkHexapod(const std::string &path)
         {
             const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(path);
             const mechanisms::Hexapod &h = file.hexapod;
-            // The whole planning section, as `singularis plan` reads it, before anything is printed.
-            std::string planning;
-            if (file.root["planning"])
-            {
-                const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(path);
-                checkFilePlanner(path, problem);
-                planning = "planning: ok (planner " + problem.planner + "; start and goal wrench-feasible)\n";
-            }
+            const std::string planning = planningSummary(file.root, path, planners::loadHexapodPlanningProblem,
+                                                         "wrench-feasible");
             const char *frames[] = {"base", "platform", "com"};
             const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ");
             std::cout << "mechanism: " << file.name << " (hexapod, "
@@ -57,9 +63,7 @@ namespace singularis::apps
             std::cout << "wrench: center (" << h.wrench.center.transpose().format(vector) << "), frame "
                       << frames[static_cast<int>(h.wrench.frame)] << "\n";
             std::cout << "navigation manifold: 84 equations in 90 variables (6.13), dimension 6\n";
-            if (!planning.empty())
-                std::cout << planning;
-            std::cout << "status: ok\n";
+            std::cout << planning << "status: ok\n";
             return 0;
         }
     }
@@ -74,14 +78,8 @@ namespace singularis::apps
             return checkHexapod(vm["file"].as<std::string>());
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         const mechanisms::MobilityReport report = mechanisms::checkMobility(file);
-        // The whole planning section, as `singularis plan` reads it, before anything is printed.
-        std::string planning;
-        if (file.root["planning"])
-        {
-            const planners::PlanningProblem problem = planners::loadPlanningProblem(file.path);
-            checkFilePlanner(file.path, problem);
-            planning = "planning: ok (planner " + problem.planner + "; start and goal assembled)\n";
-        }
+        const std::string planning = planningSummary(
+            file.root, file.path, [](const std::string &p) { return planners::loadPlanningProblem(p); }, "assembled");
         const mechanisms::Formulation &f = *file.formulation;
         const auto *joint = dynamic_cast<const mechanisms::JointFormulation *>(&f);
 
@@ -135,8 +133,7 @@ namespace singularis::apps
             std::cout << "status: no assembly\n";
             return 1;
         }
-        std::cout << planning;
-        std::cout << "status: ok\n";
+        std::cout << planning << "status: ok\n";
         return 0;
     }
 }

@@ -41,8 +41,8 @@ namespace singularis::apps
         const planners::Atlas *atlas() const;
     };
 
-    /** An atlas planner reports its chart count on stderr about every 1000 charts ("plan: N
-        charts, T s"); other planners are left as they are. */
+    /** An atlas planner reports its progress on stderr ("plan: N charts, T s", as
+        AtlasPlanner::setProgressCallback calls it); other planners are left as they are. */
     void showProgress(ompl::base::Planner &planner);
     /** The plugin name of a planner given as a plugin name or as ompl:NAME. */
     std::string registeredPlannerName(const std::string &name);

@@ -188,7 +188,7 @@ namespace singularis::planners
     }
 
     /** The open heap H, the costs and the search tree of one best-first search (Algorithm 5.1),
-        kept while transitions found invalid are taken out of it (reopen). */
+        kept while transitions found invalid are taken out of it (discard). */
     struct AtlasPlanner::SearchState
     {
         enum class Mark : unsigned char
@@ -456,10 +456,9 @@ namespace singularis::planners
                 return ompl::base::PlannerStatus::INVALID_GOAL;
         }
 
-        // One search, resumed after each transition found invalid (reopen); the transitions
+        // One search, resumed after each transition found invalid (discard); the transitions
         // already refined and checked keep their states.
         std::unique_ptr<SearchState> state;
-        std::map<std::pair<int, int>, std::vector<Eigen::VectorXd>> refined;
         while (true)
         {
             bool stopped = false;

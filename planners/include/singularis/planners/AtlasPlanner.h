@@ -51,10 +51,10 @@ namespace singularis::planners
         refined: densified so that consecutive states are at most δ apart, each projected onto M
         by the ψ of the chart that owns the segment, and checked (constraint satisfied, in D,
         valid). A transition whose refinement fails is discarded and the search resumed, with the
-        charts whose best path used it reopened. If no
-        open chart is left the status is ABORT with noPathProved() true and an AtlasClosedProof on
-        the problem definition — "no path at this resolution", not a timeout; the time limit and
-        max_charts give TIMEOUT.
+        charts whose best path used it reopened; from then on each popped chart's transition is
+        refined before the chart closes. If no open chart is left the status is ABORT with
+        noPathProved() true and an AtlasClosedProof on the problem definition — "no path at this
+        resolution", not a timeout; the time limit and max_charts give TIMEOUT.
 
         With full_atlas, the first solve() covers the whole component of M ∩ D that holds the
         start, and every later query whose start lies in it is a graph search on the chart graph
@@ -168,6 +168,7 @@ namespace singularis::planners
         std::unique_ptr<Atlas> makeAtlas() const;
         /** solve() without its timing. */
         ompl::base::PlannerStatus plan(const ompl::base::PlannerTerminationCondition &ptc);
+        /** The open heap, costs, search tree and checked transitions of one search. */
         struct SearchState;
         /** Best-first search to chart `goal` from where `state` stands (Algorithm 5.1, lines 4–31);
             expands popped charts when `expand`. Returns the chart path, empty when the open set ran
