@@ -336,10 +336,6 @@ TEST_F(AtlasAStar, AGoalInTheStartChartBehindAWallGetsItsOwnChart)
 
 namespace
 {
-    /** The sinusoid's query with a thin wall (thinner than the charts' spacing, so that charts
-        lie on both sides of it) across the band around the ring, through the point where the
-        unobstructed path crosses q2 = 0 (q3 ≈ −3.60): transitions across the wall must fail
-        their refinement and be discarded, and the path must go past the wall's end. */
     /** The cost (5.15) of the shortest chart path from `start` to `goal` in the final chart graph,
         without the discarded transitions and the charts outside D (Dijkstra). */
     double shortestChartPathCost(const planners::AtlasPlanner &planner, int start, int goal)
@@ -369,6 +365,10 @@ namespace
         return cost[goal];
     }
 
+    /** The sinusoid's query with a thin wall (thicker than δ, thinner than the charts' spacing,
+        so that charts lie on both sides of it) across the band around the ring, through the point
+        where the unobstructed path crosses q2 = 0 (q3 ≈ −3.60): transitions across the wall must
+        fail their refinement and be discarded, and the path must go past the wall's end. */
     template <typename Planner>
     void expectThePathGoesPastTheThinWall()
     {
