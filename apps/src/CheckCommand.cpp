@@ -32,14 +32,11 @@ namespace singularis::apps
 
     namespace
     {
-        /** A problem file's planning section, read whole as `singularis plan` reads it (an input
-            error if bad) before anything is printed: its summary line, empty without the section. */
-        template <typename Load>
-        std::string planningSummary(const YAML::Node &root, const std::string &path, Load load, const std::string &checked)
+        /** The summary line of a problem file's planning section, read whole as `singularis plan`
+            reads it (an input error if bad), before anything is printed; its planner name checked. */
+        std::string planningSummary(const std::string &path, const planners::PlannerSettings &problem,
+                                    const std::string &checked)
         {
-            if (!root["planning"])
-                return {};
-            const auto problem = load(path);
             checkFilePlanner(path, problem);
             return "planning: ok (planner " + problem.planner + "; start and goal " + checked + ")\n";
         }
@@ -49,8 +46,9 @@ namespace singularis::apps
         {
             const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(path);
             const mechanisms::Hexapod &h = file.hexapod;
-            const std::string planning = planningSummary(file.root, path, planners::loadHexapodPlanningProblem,
-                                                         "wrench-feasible");
+            const std::string planning =
+                file.root["planning"] ? planningSummary(path, planners::loadHexapodPlanningProblem(path), "wrench-feasible")
+                                      : std::string();
             const char *frames[] = {"base", "platform", "com"};
             const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ");
             std::cout << "mechanism: " << file.name << " (hexapod, "
@@ -76,10 +74,20 @@ namespace singularis::apps
 
         if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))
             return checkHexapod(vm["file"].as<std::string>());
-        const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
-        const mechanisms::MobilityReport report = mechanisms::checkMobility(file);
-        const std::string planning = planningSummary(
-            file.root, file.path, [](const std::string &p) { return planners::loadPlanningProblem(p); }, "assembled");
+        const std::string &path = vm["file"].as<std::string>();
+        mechanisms::MechanismFile file = mechanisms::loadMechanismFile(path);
+        // A problem file is read as `plan` reads it, which checks the mobility once for both.
+        mechanisms::MobilityReport report;
+        std::string planning;
+        if (file.root["planning"])
+        {
+            planners::PlanningProblem problem = planners::loadPlanningProblem(path);
+            planning = planningSummary(path, problem, "assembled");
+            file = std::move(problem.file);
+            report = std::move(problem.mobility);
+        }
+        else
+            report = mechanisms::checkMobility(file);
         const mechanisms::Formulation &f = *file.formulation;
         const auto *joint = dynamic_cast<const mechanisms::JointFormulation *>(&f);
 

@@ -94,8 +94,8 @@ namespace singularis::planners
         PlanningProblem p;
         p.file = mechanisms::loadMechanismFile(path);
         // M must be {F = 0} with F_x of full rank, for the atlas (5.8) and OMPL's constrained spaces.
-        const mechanisms::MobilityReport mobility = mechanisms::checkMobility(p.file);
-        mechanisms::requireIndependentEquations(p.file, mobility, "the planners");
+        p.mobility = mechanisms::checkMobility(p.file);
+        mechanisms::requireIndependentEquations(p.file, p.mobility, "the planners");
         const mechanisms::Formulation &f = *p.file.formulation;
         mechanisms::YamlReader in(path);
         in.readConstants(p.file.root["constants"]);
@@ -159,8 +159,8 @@ namespace singularis::planners
             p.plot = readPlot(in, n, "named coordinate", [&f](const std::string &name) { return f.coordinateIndex(name) >= 0; },
                               "a named coordinate of this mechanism");
 
-        p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start", mobility.mobility);
-        p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal", mobility.mobility);
+        p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start", p.mobility.mobility);
+        p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal", p.mobility.mobility);
         if (p.avoid)
         {
             // The query must lie in D: b_max > |b(q_s)|, |b(q_g)| (Sect. 5.2).

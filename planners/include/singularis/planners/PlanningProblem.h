@@ -37,6 +37,7 @@ namespace singularis::planners
     struct PlanningProblem : PlannerSettings
     {
         mechanisms::MechanismFile file;
+        mechanisms::MobilityReport mobility;      ///< the file's mobility check (checkMobility)
         std::map<std::string, double> start;      ///< named coordinates fixed at the start
         std::map<std::string, double> goal;
         std::map<std::string, double> fixed;      ///< named coordinates held along the path
