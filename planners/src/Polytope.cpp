@@ -24,15 +24,12 @@ namespace singularis::planners
             return count;
         }
 
-        /** A face's key (the splitmix64 finaliser); a set of faces hashes to the sum of its keys,
-            so that the n − 1 subsets of n − 2 of them that leave one out cost one subtraction each. */
-        std::uint64_t faceKey(int face)
-        {
-            std::uint64_t z = static_cast<std::uint64_t>(face) + 0x9e3779b97f4a7c15ULL;
-            z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-            z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-            return z ^ (z >> 31);
-        }
+        /** A vertex's faces other than the new one, up to kMaxDimension − 1 of them, packed into one
+            128-bit key (a GCC and Clang extension), kFaceBits per face id (the ids stay below
+            2^kFaceBits, checked by cut()). */
+        using Key = unsigned __int128;
+        constexpr int kFaceBits = 18;
+        static_assert((Polytope::kMaxDimension - 1) * kFaceBits <= 128, "n - 1 faces fit in a key");
 
         /** Beyond this many faces a (degenerate) vertex is compared with every other one instead of
             hashing its C(faces − 1, n − 2) subsets. */
@@ -98,6 +95,8 @@ namespace singularis::planners
             return false;  // redundant: most cuts of a well-covered chart are
 
         const int face = 2 * dimension_ + static_cast<int>(offsets_.size());
+        if (face >= (1 << kFaceBits))
+            throw std::length_error("a chart domain cannot take more than 2^18 cuts");
         normals_.resize(normals_.size() + step, 0.0);
         Eigen::Map<Eigen::VectorXd>(normals_.data() + normals_.size() - step, dimension_) = a;
         offsets_.push_back(beta);
@@ -231,7 +230,7 @@ namespace singularis::planners
         const auto m = static_cast<int>(ws.onFace.size());
         // Candidate pairs (positions in onFace, i < j): all of them when there are few; otherwise
         // two vertices with n − 1 common faces share the new face and n − 2 of their other faces,
-        // so they share the hash of those n − 2.
+        // so they share the key of those n − 2.
         ws.pairs.clear();
         bool checked = false;  // every pair is known to have n − 1 common faces
         if (n <= 2 || m <= kAllPairs)
@@ -242,55 +241,45 @@ namespace singularis::planners
         }
         else
         {
-            // Keys with equal hashes are grouped in an open-addressing table (linear probing, no
-            // deletion: all entries of one hash lie in the run that starts at its home slot). Its
-            // first `slots` entries are in use; those of earlier calls (another stamp) are empty.
+            // A key is the sorted list of n − 2 faces, packed: equal keys are
+            // equal lists, so a match needs no check. Keys are grouped in an open-addressing table
+            // (linear probing, no deletion: all entries of one key lie in the run that starts at
+            // its home slot). Its first `slots` entries are in use; those of earlier calls (another
+            // stamp) are empty.
             const std::size_t estimate = static_cast<std::size_t>(m) * static_cast<std::size_t>(n);
             std::size_t slots = 64;
             while (slots < 2 * estimate)
                 slots *= 2;
             const auto restamp = [&ws](std::size_t size) {
                 if (ws.table.size() < size)
-                    ws.table.resize(size, {0, -1, 0, -1});
+                    ws.table.resize(size, {0, 0, -1, 0});
                 if (++ws.stamp == 0)  // wrapped: no stale entry may carry the new stamp
                 {
-                    std::fill(ws.table.begin(), ws.table.end(), Workspace::Slot{0, -1, 0, -1});
+                    std::fill(ws.table.begin(), ws.table.end(), Workspace::Slot{0, 0, -1, 0});
                     ws.stamp = 1;
                 }
             };
             restamp(slots);
             std::size_t used = 0;
-            // A simple vertex's entry names the face it leaves out, and a match of two such
-            // entries is checked at once: the rest of their lists must be equal. Then the pair
-            // has its n − 1 common faces (those and the new one) and needs no merge below.
             checked = true;
             const int pick = n - 2;
-            const auto sameRest = [&](int pos, int left, int other, int otherLeft) {
-                const int *a = facesBegin(static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)]));
-                const int *b = facesBegin(static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(other)]));
-                bool same = true;
-                for (int k = 0, ka = 0, kb = 0; k < pick; ++k, ++ka, ++kb)
-                {
-                    ka += ka == left;
-                    kb += kb == otherLeft;
-                    same = same && a[ka] == b[kb];
-                }
-                return same;
+            const auto home = [](const Workspace::Slot &key, std::size_t mask) {
+                std::uint64_t z = key.low ^ (key.high * 0x9e3779b97f4a7c15ULL);
+                z = (z ^ (z >> 29)) * 0xbf58476d1ce4e5b9ULL;
+                return static_cast<std::size_t>(z ^ (z >> 32)) & mask;
             };
-            const auto place = [&](std::size_t mask, std::uint32_t hash, int pos, int left) {
-                std::size_t at = static_cast<std::size_t>(hash) & mask;
+            const auto place = [&](std::size_t mask, const Workspace::Slot &key) {
+                std::size_t at = home(key, mask);
                 for (; ws.table[at].stamp == ws.stamp; at = (at + 1) & mask)
                 {
                     const Workspace::Slot &entry = ws.table[at];
-                    if (entry.hash != hash || entry.pos == pos)
-                        continue;
-                    if (left >= 0 && entry.left >= 0 && !sameRest(pos, left, entry.pos, entry.left))
-                        continue;
-                    ws.pairs.emplace_back(std::min(pos, entry.pos), std::max(pos, entry.pos));
+                    if (entry.low == key.low && entry.high == key.high && entry.pos != key.pos)
+                        ws.pairs.push_back({std::min(key.pos, entry.pos), std::max(key.pos, entry.pos)});
                 }
-                ws.table[at] = {hash, pos, ws.stamp, left};
+                ws.table[at] = key;
+                ws.table[at].stamp = ws.stamp;
             };
-            const auto insert = [&](std::uint32_t hash, int pos, int left) {
+            const auto insert = [&](const Workspace::Slot &key) {
                 if (2 * (used + 1) > slots)
                 {
                     // Rehash into a table twice the size (degenerate vertices with many faces).
@@ -300,21 +289,33 @@ namespace singularis::planners
                             ws.rehashed.push_back(ws.table[k]);
                     slots *= 2;
                     restamp(slots);
-                    for (const Workspace::Slot &entry : ws.rehashed)
+                    for (Workspace::Slot entry : ws.rehashed)
                     {
-                        std::size_t at = static_cast<std::size_t>(entry.hash) & (slots - 1);
+                        std::size_t at = home(entry, slots - 1);
                         while (ws.table[at].stamp == ws.stamp)
                             at = (at + 1) & (slots - 1);
-                        ws.table[at] = {entry.hash, entry.pos, ws.stamp, entry.left};
+                        entry.stamp = ws.stamp;
+                        ws.table[at] = entry;
                     }
                 }
-                place(slots - 1, hash, pos, left);
+                place(slots - 1, key);
                 ++used;
+            };
+            // A list of faces, packed: kFaceBits each, the first lowest.
+            const auto packed = [](const int *faces, int count) {
+                Key key = 0;
+                for (int k = count - 1; k >= 0; --k)
+                    key = (key << kFaceBits) | static_cast<Key>(faces[k]);
+                return key;
+            };
+            const auto slot = [](Key key, int pos) {
+                return Workspace::Slot{static_cast<std::uint64_t>(key), static_cast<std::uint64_t>(key >> 64), pos, 0};
             };
             // Each pair is found when its second vertex is inserted: the pairs come sorted by
             // their second position, and a stable counting sort by the first sorts them (unless
             // a degenerate vertex added all its pairs at once).
             bool sortedBySecond = true;
+            ws.chosen.resize(static_cast<std::size_t>(std::max(pick, 0)));
             for (int pos = 0; pos < m; ++pos)
             {
                 const auto vertex = static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)]);
@@ -333,23 +334,22 @@ namespace singularis::planners
                     continue;
                 if (others == pick + 1)  // a simple vertex: leave each of its other faces out
                 {
-                    std::uint64_t all = 0;
+                    const Key all = packed(faces, others);
                     for (int k = 0; k < others; ++k)
-                        all += faceKey(faces[k]);
-                    for (int k = 0; k < others; ++k)
-                        insert(static_cast<std::uint32_t>(all - faceKey(faces[k])), pos, k);
+                    {
+                        const Key below = all & ((Key(1) << (kFaceBits * k)) - 1);
+                        insert(slot(below | ((all >> (kFaceBits * (k + 1))) << (kFaceBits * k)), pos));
+                    }
                     continue;
                 }
-                checked = false;  // a degenerate vertex: its subsets are not checked
-                ws.chosen.resize(static_cast<std::size_t>(pick));
                 for (int k = 0; k < pick; ++k)
                     ws.chosen[static_cast<std::size_t>(k)] = k;
-                while (true)  // the subsets of `pick` of the other faces, in lexicographic order
+                while (true)  // a degenerate vertex: the subsets of `pick` of its other faces, in lexicographic order
                 {
-                    std::uint64_t hash = 0;
-                    for (const int c : ws.chosen)
-                        hash += faceKey(faces[c]);
-                    insert(static_cast<std::uint32_t>(hash), pos, -1);
+                    Key key = 0;
+                    for (int k = pick - 1; k >= 0; --k)
+                        key = (key << kFaceBits) | static_cast<Key>(faces[ws.chosen[static_cast<std::size_t>(k)]]);
+                    insert(slot(key, pos));
                     int k = pick - 1;
                     while (k >= 0 && ws.chosen[static_cast<std::size_t>(k)] == others - pick + k)
                         --k;
@@ -394,7 +394,10 @@ namespace singularis::planners
             std::sort(ws.faceEdges.begin(), ws.faceEdges.end());
         }
 
-        // In the order of the pairs (i < j), as a double loop over onFace would add them.
+        // In the order of the pairs (i < j), as a double loop over onFace would add them; written
+        // in place after one resize, as emplace_back in this loop was not inlined.
+        std::size_t edgeCount = edges_.size();
+        edges_.resize(edgeCount + ws.pairs.size());
         for (const auto &[i, j] : ws.pairs)
         {
             const int u = ws.onFace[static_cast<std::size_t>(i)], w = ws.onFace[static_cast<std::size_t>(j)];
@@ -403,9 +406,10 @@ namespace singularis::planners
                 continue;
             const bool known = static_cast<std::size_t>(i) >= created &&
                                std::binary_search(ws.faceEdges.begin(), ws.faceEdges.end(), std::make_pair(std::min(u, w), std::max(u, w)));
-            if (!known)
-                edges_.emplace_back(u, w);
+            edges_[edgeCount] = {u, w};
+            edgeCount += !known;
         }
+        edges_.resize(edgeCount);
     }
 
     bool Polytope::contains(const Eigen::Ref<const Eigen::VectorXd> &s, double tolerance) const

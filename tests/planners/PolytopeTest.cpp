@@ -265,3 +265,22 @@ TEST(Polytope, CutsThroughVerticesKeepThemWithTheirExtraFaceAndTheirBlock)
     expectCutsThroughVertices(Polytope(2, 1.0), Eigen::Vector2d(-1.0, 1.0),
                               {{Eigen::Vector2d(-1.0, -1.0), 0.0}, {Eigen::Vector2d(1.0, 0.0), 0.5}});
 }
+
+TEST(Polytope, RefusesMoreCutsThanItsFaceKeysCanName)
+{
+    // Face ids are packed 18 bits each into the keys that join vertices on a new face: the
+    // 2^18-th face is refused with a clear error rather than mistaken for another one.
+    Polytope p(1, 1.0);
+    const Eigen::VectorXd a = Eigen::VectorXd::Ones(1);
+    int cuts = 0;
+    try
+    {
+        for (; cuts < (1 << 18); ++cuts)
+            ASSERT_TRUE(p.cut(a, 1.0 - 1e-6 * (cuts + 1)));  // each moves the upper end by 1e-6
+        FAIL() << "no error after " << cuts << " cuts";
+    }
+    catch (const std::length_error &)
+    {
+        EXPECT_EQ(cuts, (1 << 18) - 2);  // the faces 0 and 1 are the ends of [−1, 1]
+    }
+}

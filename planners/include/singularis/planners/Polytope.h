@@ -13,8 +13,8 @@ namespace singularis::planners
 
         Kept as in the CuikSuite by explicit vertices and edges: a cut classifies the vertices,
         drops those outside, puts a new vertex on every edge that crosses the hyperplane and joins
-        two vertices on the hyperplane when they share n − 1 faces (found by hashing the (n − 1)-
-        face subsets of each, so a cut costs O(V + E) and not O(V²·E), which in 6-D, with
+        two vertices on the hyperplane when they share n − 1 faces (found by hashing the (n − 2)-
+        subsets of their other faces, so a cut costs O(V + E) and not O(V²·E), which in 6-D, with
         thousands of vertices, had been nearly all of the planning time). n is small (at most
         kMaxDimension). The vertices' coordinates and face lists are kept in flat arrays, a few
         hundred bytes for a planar chart, so that an atlas of thousands of charts touches little
@@ -41,10 +41,9 @@ namespace singularis::planners
             std::vector<int> faces;             ///< the old face lists, when they cannot grow in place
             struct Slot
             {
-                std::uint32_t hash;  ///< of n − 2 faces of a vertex
-                int pos;             ///< of the vertex in onFace
-                unsigned stamp;      ///< the call that filled it
-                int left;            ///< the face of a simple vertex left out (its position), -1: other subsets
+                std::uint64_t low, high;  ///< n − 2 faces of a vertex, packed
+                int pos;                  ///< of the vertex in onFace
+                unsigned stamp;           ///< the call that filled it
             };
             std::vector<Slot> table;
             std::vector<Slot> rehashed;
