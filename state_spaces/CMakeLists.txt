@@ -3,7 +3,7 @@
 find_package(fcl 0.7 REQUIRED)
 add_library(singularis_state_spaces
   src/VelocityDeterminant.cpp
-  src/MinimumNormProjection.cpp
+  src/MinimumNormConstraint.cpp
   src/AffineElimination.cpp
   src/MechanismConstraint.cpp
   src/SingularityFreeConstraint.cpp

@@ -59,7 +59,7 @@ namespace singularis::apps
         const ompl::base::PlannerTerminationCondition ptc = ompl::base::plannerOrTerminationCondition(
             planners::timeLimitCondition(timeLimit),
             ompl::base::PlannerTerminationCondition([&interrupt] { return interrupt.load(); }));
-        const ompl::base::PlannerStatus status = context.setup->solve(ptc);
+        const ompl::base::PlannerStatus status = planners::solveUntil(*context.setup, *context.constraint, ptc);
         const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(planner.get());
 
         nlohmann::json json;

@@ -371,7 +371,7 @@ namespace singularis::apps
         if (interrupt)
             ptc = ompl::base::plannerOrTerminationCondition(
                 ptc, ompl::base::PlannerTerminationCondition([interrupt] { return interrupt->load(); }));
-        const ompl::base::PlannerStatus status = context.setup->solve(ptc);
+        const ompl::base::PlannerStatus status = planners::solveUntil(*context.setup, *context.constraint, ptc);
         PlanReport &report = run.report;
         report.planner = plannerName;
         report.seconds = context.setup->getLastPlanComputationTime();

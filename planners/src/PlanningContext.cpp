@@ -117,6 +117,21 @@ namespace singularis::planners
         setPlannerParameters(planner, problem.parameters, problem.file.path);
     }
 
+    ompl::base::PlannerStatus solveUntil(ompl::geometric::SimpleSetup &setup, state_spaces::MinimumNormConstraint &constraint,
+                                         const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        struct Restart  // projections work again however solve() ends
+        {
+            state_spaces::MinimumNormConstraint &constraint;
+            ~Restart()
+            {
+                constraint.setProjectionStop({});
+            }
+        } restart{constraint};
+        constraint.setProjectionStop([&ptc] { return ptc(); });
+        return setup.solve(ptc);
+    }
+
     void setPlannerParameters(ompl::base::Planner &planner, const std::vector<PlannerParameter> &parameters,
                               const std::string &file)
     {

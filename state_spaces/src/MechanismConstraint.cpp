@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "singularis/state_spaces/MinimumNormProjection.h"
 
 namespace singularis::state_spaces
 {
@@ -85,8 +84,8 @@ namespace singularis::state_spaces
                                              std::vector<solver::Expression> equations, Avoid watched,
                                              const std::vector<std::pair<double, double>> &auxiliary,
                                              int auxiliaryEquations, bool required, AffineElimination elimination)
-      : ompl::base::Constraint(static_cast<unsigned>(elimination.coordinates() + auxiliary.size()),
-                               static_cast<unsigned>(elimination.keptEquations().size() + auxiliaryEquations), 1e-10)
+      : MinimumNormConstraint(static_cast<unsigned>(elimination.coordinates() + auxiliary.size()),
+                              static_cast<unsigned>(elimination.keptEquations().size() + auxiliaryEquations), 1e-10)
       , formulation_(std::move(formulation))
       , variables_(static_cast<int>(formulation_->system().numVariables()))
       , equations_(std::move(equations))
@@ -147,13 +146,6 @@ namespace singularis::state_spaces
         configuration_.resize(variables_);
         fullGradient_.resize(variables_);
         gradientScratch_.resize(variables_);
-        projectF_.resize(getCoDimension());
-        projectJ_.resize(getCoDimension(), n_);
-    }
-
-    bool MechanismConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const
-    {
-        return projectMinimumNorm(*this, x, projectF_, projectJ_);
     }
 
     double MechanismConstraint::determinant(const Eigen::Ref<const Eigen::VectorXd> &q) const

@@ -5,7 +5,6 @@
 
 #include <Eigen/LU>
 
-#include "singularis/state_spaces/MinimumNormProjection.h"
 
 namespace singularis::state_spaces
 {
@@ -30,7 +29,7 @@ namespace singularis::state_spaces
 
     WrenchFeasibleConstraint::WrenchFeasibleConstraint(mechanisms::Hexapod hexapod, PoseConstraints pose,
                                                        WrenchFeasibleDomain domain)
-      : ompl::base::Constraint(ambient(pose), coDimension(pose), 1e-9)
+      : MinimumNormConstraint(ambient(pose), coDimension(pose), 1e-9)
       , hexapod_(std::move(hexapod))
       , pose_(std::move(pose))
       , bounds_(n_)
@@ -109,8 +108,6 @@ namespace singularis::state_spaces
             set(kOmega + j, pose_.parameterRanges[j].lo, pose_.parameterRanges[j].hi);
 
         user_.resize(6 + k);
-        projectF_.resize(getCoDimension());
-        projectJ_.resize(getCoDimension(), n_);
     }
 
     const double *WrenchFeasibleConstraint::userVariables(const Eigen::Ref<const Eigen::VectorXd> &x) const
@@ -297,11 +294,6 @@ namespace singularis::state_spaces
                 ++row;
             }
         }
-    }
-
-    bool WrenchFeasibleConstraint::project(Eigen::Ref<Eigen::VectorXd> x) const
-    {
-        return projectMinimumNorm(*this, x, projectF_, projectJ_);
     }
 
     std::optional<Eigen::VectorXd> WrenchFeasibleConstraint::lift(const Vector6d &pose, const Eigen::VectorXd &omega) const

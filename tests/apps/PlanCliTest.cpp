@@ -471,6 +471,20 @@ TEST(PlanCli, HexapodPlanningKeysAreValidated)
     }
 }
 
+TEST(PlanCli, AnOmplPlannerOnAHexapodStopsAtItsTimeLimit)
+{
+    // OMPL's geodesic walk to a sampled state in the 90-D ambient space of the INRIA hand took
+    // RRTConnect 34 s past a 2 s limit: the constraint's projections now stop with the limit.
+    const std::string out = scratch("inria-rrtconnect.json");
+    const auto began = std::chrono::steady_clock::now();
+    const CliRun r = runCli("plan " + singularis::test::modelPath("inria-left-hand") +
+                            " --planner ompl:RRTConnect --time-limit 2 --out " + out);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_EQ(readJson(out)["status"], "timeout");
+    EXPECT_LT(seconds, 12.0) << r.err;
+}
+
 TEST(PlanCli, HexapodSvgPlotsTheChosenCoordinatesAndBadInputWritesNothing)
 {
     std::string text = readText(singularis::test::modelPath("hexacrane-sphere"));

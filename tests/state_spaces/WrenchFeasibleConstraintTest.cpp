@@ -168,3 +168,25 @@ TEST(WrenchFeasibleConstraint, ProjectionReturnsToAFeasiblePose)
     EXPECT_NEAR(u[3], x[WrenchFeasibleConstraint::kOmega], 1e-9);
     EXPECT_TRUE(mechanisms::checkWrenchFeasibility(hexacrane(), u).feasible());
 }
+
+TEST(WrenchFeasibleConstraint, ProjectionGivesUpWhileItsStopHoldsAndWorksAgainAfter)
+{
+    WrenchFeasibleConstraint c(hexacrane(), sphere(), domain());
+    Eigen::VectorXd omega(2);
+    omega << 0.55, 0.75;
+    const Eigen::VectorXd onM = *c.lift(spherePose(0.55, 0.75), omega);
+    Eigen::VectorXd x = onM;
+    x[0] += 3.0;
+    int asked = 0;
+    c.setProjectionStop([&asked] { return ++asked > 1; });  // one Newton iteration, then stop
+    EXPECT_FALSE(c.project(x));
+    EXPECT_EQ(asked, 2);
+    EXPECT_FALSE(c.isSatisfied(x));
+    c.setProjectionStop({});
+    EXPECT_TRUE(c.project(x));
+    EXPECT_TRUE(c.isSatisfied(x));
+    x = onM;
+    c.setProjectionStop([] { return true; });
+    EXPECT_FALSE(c.project(x)) << "a stopped projection fails even on M";
+    EXPECT_EQ(x, onM);
+}

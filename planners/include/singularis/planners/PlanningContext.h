@@ -61,4 +61,10 @@ namespace singularis::planners
         the parameter's line in `file` when the planner has no such parameter or rejects the value. */
     void setPlannerParameters(ompl::base::Planner &planner, const std::vector<PlannerParameter> &parameters,
                               const std::string &file);
+
+    /** setup.solve(ptc) with the constraint's projections stopped once ptc holds, so that an OMPL
+        planner's geodesic walk ends with the time limit or an interrupt (see MinimumNormConstraint);
+        projections work again afterwards (to interpolate the path). */
+    ompl::base::PlannerStatus solveUntil(ompl::geometric::SimpleSetup &setup, state_spaces::MinimumNormConstraint &constraint,
+                                         const ompl::base::PlannerTerminationCondition &ptc);
 }

@@ -14,6 +14,7 @@
 #include "singularis/mechanisms/Formulation.h"
 #include "singularis/solver/ExpressionTape.h"
 #include "singularis/state_spaces/AffineElimination.h"
+#include "singularis/state_spaces/MinimumNormConstraint.h"
 #include "singularis/state_spaces/VelocityDeterminant.h"
 
 namespace singularis::state_spaces
@@ -53,7 +54,7 @@ namespace singularis::state_spaces
 
         The projection tolerance defaults to 1e-10 (OMPL's is 1e-4), so that paths satisfy Φ to
         near machine precision. */
-    class MechanismConstraint : public ompl::base::Constraint
+    class MechanismConstraint : public MinimumNormConstraint
     {
     public:
         const mechanisms::Formulation &formulation() const
@@ -97,12 +98,6 @@ namespace singularis::state_spaces
         Eigen::VectorXd expandedState(const Eigen::Ref<const Eigen::VectorXd> &x) const;
         /** The largest |equation| at x: F(x) and the eliminated equations at configuration(x). */
         double residual(const Eigen::Ref<const Eigen::VectorXd> &x) const;
-
-        using ompl::base::Constraint::project;
-        /** Newton with minimum-norm steps Δ = F_xᵀ(F_x F_xᵀ)⁻¹F until ‖F‖ ≤ tolerance. Replaces
-            OMPL's default, whose JacobiSVD solve without U and V fails Eigen 3.4's assertion in
-            Debian's libompl. */
-        bool project(Eigen::Ref<Eigen::VectorXd> x) const override;
 
         /** The ambient point x of a configuration q on C (its coordinates, then its auxiliary
             coordinates). */
@@ -183,7 +178,5 @@ namespace singularis::state_spaces
         mutable Eigen::VectorXd configuration_;
         mutable Eigen::VectorXd fullGradient_;
         mutable Eigen::VectorXd gradientScratch_;
-        mutable Eigen::VectorXd projectF_;
-        mutable Eigen::MatrixXd projectJ_;
     };
 }

@@ -13,6 +13,7 @@
 
 #include "singularis/mechanisms/Hexapod.h"
 #include "singularis/solver/Expression.h"
+#include "singularis/state_spaces/MinimumNormConstraint.h"
 
 namespace singularis::state_spaces
 {
@@ -51,7 +52,7 @@ namespace singularis::state_spaces
         pose is wrench-feasible and det J ≠ 0 (Sect. 6.3). The Jacobian is analytic.
 
         Evaluation reuses scratch memory: not thread-safe. */
-    class WrenchFeasibleConstraint final : public ompl::base::Constraint
+    class WrenchFeasibleConstraint final : public MinimumNormConstraint
     {
     public:
         // Offsets of the blocks of x.
@@ -62,11 +63,8 @@ namespace singularis::state_spaces
 
         using ompl::base::Constraint::function;
         using ompl::base::Constraint::jacobian;
-        using ompl::base::Constraint::project;
         void function(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::VectorXd> out) const override;
         void jacobian(const Eigen::Ref<const Eigen::VectorXd> &x, Eigen::Ref<Eigen::MatrixXd> out) const override;
-        /** Newton with minimum-norm steps (projectMinimumNorm). */
-        bool project(Eigen::Ref<Eigen::VectorXd> x) const override;
 
         /** The point of M over a pose and parameters ω, every other variable in closed form
             (v_i = B⁻¹e_i / sqrt((B⁻¹)_ii), Sect. 6.1); std::nullopt when the pose is not
@@ -115,7 +113,5 @@ namespace singularis::state_spaces
         mutable mechanisms::Matrix6d J_;
         mutable std::array<mechanisms::Matrix6d, 30> dJ_;
         mutable std::vector<double> user_;
-        mutable Eigen::VectorXd projectF_;
-        mutable Eigen::MatrixXd projectJ_;
     };
 }
