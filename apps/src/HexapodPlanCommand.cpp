@@ -128,7 +128,7 @@ namespace singularis::apps
                                 {"min_force_margin", any ? jsonNumber(forceMargin) : nlohmann::json(nullptr)},
                                 {"force_range", any ? nlohmann::json::array({jsonNumber(fMin), jsonNumber(fMax)})
                                                     : nlohmann::json(nullptr)}};
-        json["charts"] = atlasPlanner && atlasPlanner->atlas() ? atlasPlanner->atlas()->chartCount() : 0;
+        json["charts"] = chartCount(*planner, *context.setup);
         json["time_s"] = context.setup->getLastPlanComputationTime();
         json["interrupted"] = interrupted;
         std::vector<std::pair<std::string, std::string>> outputs{{out, json.dump(2) + "\n"}};

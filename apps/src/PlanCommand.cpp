@@ -329,6 +329,15 @@ namespace singularis::apps
         return "unknown planner '" + name + "' (known: " + known + ")";
     }
 
+    std::size_t chartCount(const ompl::base::Planner &planner, const ompl::geometric::SimpleSetup &setup)
+    {
+        if (const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(&planner); atlasPlanner && atlasPlanner->atlas())
+            return atlasPlanner->atlas()->chartCount();
+        if (const auto *space = dynamic_cast<const ompl::base::AtlasStateSpace *>(setup.getStateSpace().get()))
+            return space->getChartCount();
+        return 0;
+    }
+
     void showProgress(ompl::base::Planner &planner)
     {
         if (auto *atlasPlanner = dynamic_cast<planners::AtlasPlanner *>(&planner))
@@ -380,10 +389,7 @@ namespace singularis::apps
             report.searchSeconds = atlasPlanner->searchSeconds();
             report.solveSeconds = atlasPlanner->solveSeconds();
         }
-        if (atlasPlanner && atlasPlanner->atlas())
-            report.charts = atlasPlanner->atlas()->chartCount();
-        else if (const auto *space = dynamic_cast<const ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get()))
-            report.charts = space->getChartCount();
+        report.charts = chartCount(*run.planner, *context.setup);
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
             report.status = "solved";

@@ -44,6 +44,9 @@ namespace singularis::apps
     /** An atlas planner reports its progress on stderr ("plan: N charts, T s", as
         AtlasPlanner::setProgressCallback calls it); other planners are left as they are. */
     void showProgress(ompl::base::Planner &planner);
+    /** The charts of the solve: an atlas planner's own, or those of OMPL's AtlasStateSpace
+        (`space: atlas`); 0 for other spaces. */
+    std::size_t chartCount(const ompl::base::Planner &planner, const ompl::geometric::SimpleSetup &setup);
     /** The plugin name of a planner given as a plugin name or as ompl:NAME. */
     std::string registeredPlannerName(const std::string &name);
 

@@ -485,6 +485,21 @@ TEST(PlanCli, AnOmplPlannerOnAHexapodStopsAtItsTimeLimit)
     EXPECT_LT(seconds, 12.0) << r.err;
 }
 
+TEST(PlanCli, AnOmplPlannerOnTheAtlasSpaceOfAHexapodReportsItsCharts)
+{
+    // OMPL's AtlasStateSpace makes charts as RRTConnect extends; path.json counted only ours (0).
+    std::string text = readText(singularis::test::modelPath("hexacrane-sphere"));
+    const std::string from = "  time_limit: 30\n";
+    ASSERT_NE(text.find(from), std::string::npos);
+    const std::string file = scratch("hexacrane-atlas-space.yaml"), out = scratch("hexacrane-atlas-space.json");
+    std::ofstream(file) << text.replace(text.find(from), from.size(), from + "  space: atlas\n");
+    const CliRun r = runCli("plan " + file + " --planner ompl:RRTConnect --time-limit 1 --out " + out);
+    EXPECT_TRUE(r.status == 0 || r.status == 1) << r.err;  // solved or timeout
+    const nlohmann::json json = readJson(out);
+    EXPECT_GT(json["charts"].get<std::size_t>(), 1u);
+    EXPECT_NE(r.err.find(", " + std::to_string(json["charts"].get<std::size_t>()) + " charts"), std::string::npos) << r.err;
+}
+
 TEST(PlanCli, HexapodSvgPlotsTheChosenCoordinatesAndBadInputWritesNothing)
 {
     std::string text = readText(singularis::test::modelPath("hexacrane-sphere"));
