@@ -6,6 +6,7 @@
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "HexapodPlanCommand.h"
 #include "PlanCommand.h"
 #include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/JointFormulation.h"
@@ -32,13 +33,22 @@ namespace singularis::apps
 
     namespace
     {
-        /** The summary line of a problem file's planning section, read whole as `singularis plan`
-            reads it (an input error if bad), before anything is printed; its planner name checked. */
-        std::string planningSummary(const std::string &path, const planners::PlannerSettings &problem,
-                                    const std::string &checked)
+        /** The summary line of a problem file's planning section, once read whole as `singularis
+            plan` reads it (an input error if bad) and its planner configured, before anything is
+            printed. */
+        std::string planningSummary(const planners::PlannerSettings &problem, const std::string &checked)
         {
-            checkFilePlanner(path, problem);
             return "planning: ok (planner " + problem.planner + "; start and goal " + checked + ")\n";
+        }
+
+        /** The planning summary of a hexapod problem file, whose planner is configured as `plan`
+            configures it (its `parameters:` checked). */
+        std::string hexapodPlanningSummary(const std::string &path)
+        {
+            const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(path);
+            checkFilePlanner(path, problem);
+            prepareHexapodPlanner(problem, problem.planner);
+            return planningSummary(problem, "wrench-feasible");
         }
 
         /** The summary of a hexapod file (Sect. 6.1). */
@@ -47,8 +57,7 @@ namespace singularis::apps
             const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(path);
             const mechanisms::Hexapod &h = file.hexapod;
             const std::string planning =
-                file.root["planning"] ? planningSummary(path, planners::loadHexapodPlanningProblem(path), "wrench-feasible")
-                                      : std::string();
+                file.root["planning"] ? hexapodPlanningSummary(path) : std::string();
             const char *frames[] = {"base", "platform", "com"};
             const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ");
             std::cout << "mechanism: " << file.name << " (hexapod, "
@@ -82,7 +91,9 @@ namespace singularis::apps
         if (file.root["planning"])
         {
             planners::PlanningProblem problem = planners::loadPlanningProblem(path);
-            planning = planningSummary(path, problem, "assembled");
+            checkFilePlanner(path, problem);
+            preparePlanner(problem, problem.planner);  // its `parameters:` set as `plan` sets them
+            planning = planningSummary(problem, "assembled");
             file = std::move(problem.file);
             report = std::move(problem.mobility);
         }

@@ -28,6 +28,20 @@ namespace singularis::apps
         }
     }
 
+    HexapodPlanRun prepareHexapodPlanner(const planners::HexapodPlanningProblem &problem, const std::string &plannerName)
+    {
+        const std::string registered = registeredPlannerName(plannerName);
+        const plugins::PluginRegistry registry = plugins::builtinPlugins();
+        if (const std::string message = unknownPlannerMessage(plannerName); !message.empty())
+            throw UsageError{message};
+        HexapodPlanRun run{planners::makeHexapodPlanningContext(
+                               problem, spaceType(benchmarking::ownsItsAtlas(registered) ? "projected" : problem.space)),
+                           nullptr};
+        run.planner = registry.planners().get(registered)(run.context.setup->getSpaceInformation());
+        planners::configureHexapodPlanner(*run.planner, problem);
+        return run;
+    }
+
     int planHexapod(const std::string &file, const std::optional<std::string> &plannerOption,
                     const std::optional<double> &timeOption, const std::string &out,
                     const std::optional<std::string> &svg)
@@ -37,16 +51,10 @@ namespace singularis::apps
             checkFilePlanner(file, problem);
         const std::string plannerName = plannerOption.value_or(problem.planner);
         const double timeLimit = timeOption.value_or(problem.timeLimit);
-        const std::string registered = registeredPlannerName(plannerName);
-        const plugins::PluginRegistry registry = plugins::builtinPlugins();
-        if (const std::string message = unknownPlannerMessage(plannerName); !message.empty())
-            throw UsageError{message};
-        const bool ours = benchmarking::ownsItsAtlas(registered);
-
-        planners::HexapodPlanningContext context =
-            planners::makeHexapodPlanningContext(problem, spaceType(ours ? "projected" : problem.space));
-        const ompl::base::PlannerPtr planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
-        planners::configureHexapodPlanner(*planner, problem);
+        const bool ours = benchmarking::ownsItsAtlas(registeredPlannerName(plannerName));
+        HexapodPlanRun run = prepareHexapodPlanner(problem, plannerName);
+        planners::HexapodPlanningContext &context = run.context;
+        const ompl::base::PlannerPtr planner = run.planner;
         showProgress(*planner);
         context.setup->setPlanner(planner);
         context.setup->setup();

@@ -353,8 +353,7 @@ namespace singularis::apps
             throw mechanisms::InputError(file, settings.plannerLine, settings.plannerColumn, message);
     }
 
-    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
-                       const std::atomic<bool> *interrupt)
+    PlanRun preparePlanner(const planners::PlanningProblem &problem, const std::string &plannerName)
     {
         const std::string registered = registeredPlannerName(plannerName);
         const plugins::PluginRegistry registry = plugins::builtinPlugins();
@@ -365,9 +364,16 @@ namespace singularis::apps
         PlanRun run;
         run.context = registry.spaces().get(ours ? "projected" : problem.space)(problem);
         plugins::installValidityCheckers(run.context, problem, registry);
+        run.planner = registry.planners().get(registered)(run.context.setup->getSpaceInformation());
+        planners::configurePlanner(*run.planner, problem, run.context);
+        return run;
+    }
+
+    PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
+                       const std::atomic<bool> *interrupt)
+    {
+        PlanRun run = preparePlanner(problem, plannerName);
         const planners::PlanningContext &context = run.context;
-        run.planner = registry.planners().get(registered)(context.setup->getSpaceInformation());
-        planners::configurePlanner(*run.planner, problem, context);
         showProgress(*run.planner);
         const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(run.planner.get());
         context.setup->setPlanner(run.planner);
@@ -394,7 +400,7 @@ namespace singularis::apps
         {
             report.status = "solved";
             ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
-            if (!ours)
+            if (!benchmarking::ownsItsAtlas(registeredPlannerName(plannerName)))
                 path.interpolate();  // OMPL: the dense geodesic, states about delta apart
             for (const ompl::base::State *s : path.getStates())
                 report.states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());

@@ -63,6 +63,9 @@ namespace singularis::apps
         on stderr. Throws UsageError for an unknown planner. */
     PlanRun runPlanner(const planners::PlanningProblem &problem, const std::string &plannerName, double timeLimit,
                        const std::atomic<bool> *interrupt = nullptr);
+    /** The context and planner of runPlanner, configured as for a run (the file's `parameters:`
+        set, an InputError at a bad one) but not solved. */
+    PlanRun preparePlanner(const planners::PlanningProblem &problem, const std::string &plannerName);
 
     /** path.json: status, states as named coordinates (and b), det_Ly (det_Lz), residual_max,
         length, charts, time_s, interrupted. */
