@@ -42,12 +42,17 @@ namespace singularis::apps
         }
 
         /** The planning summary of a hexapod problem file, whose planner is configured as `plan`
-            configures it (its `parameters:` checked). */
-        std::string hexapodPlanningSummary(const std::string &path)
+            configures it (its `parameters:` checked); `manifold` becomes the size of its navigation
+            manifold with the file's pose constraints. */
+        std::string hexapodPlanningSummary(const std::string &path, std::string &manifold)
         {
             const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(path);
             checkFilePlanner(path, problem);
-            prepareHexapodPlanner(problem, problem.planner);
+            const HexapodPlanRun run = prepareHexapodPlanner(problem, problem.planner);
+            const ompl::base::Constraint &c = *run.context.constraint;
+            manifold = "navigation manifold: " + std::to_string(c.getCoDimension()) + " equations in " +
+                       std::to_string(c.getAmbientDimension()) + " variables ((6.13) with the pose constraints), dimension " +
+                       std::to_string(c.getManifoldDimension()) + "\n";
             return planningSummary(problem, "wrench-feasible");
         }
 
@@ -56,8 +61,8 @@ namespace singularis::apps
         {
             const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(path);
             const mechanisms::Hexapod &h = file.hexapod;
-            const std::string planning =
-                file.root["planning"] ? hexapodPlanningSummary(path) : std::string();
+            std::string manifold = "navigation manifold: 84 equations in 90 variables (6.13), dimension 6\n";
+            const std::string planning = file.root["planning"] ? hexapodPlanningSummary(path, manifold) : std::string();
             const char *frames[] = {"base", "platform", "com"};
             const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ");
             std::cout << "mechanism: " << file.name << " (hexapod, "
@@ -69,7 +74,7 @@ namespace singularis::apps
                           << h.forceLimits[i].lo << ", " << h.forceLimits[i].hi << ")\n";
             std::cout << "wrench: center (" << h.wrench.center.transpose().format(vector) << "), frame "
                       << frames[static_cast<int>(h.wrench.frame)] << "\n";
-            std::cout << "navigation manifold: 84 equations in 90 variables (6.13), dimension 6\n";
+            std::cout << manifold;
             std::cout << planning << "status: ok\n";
             return 0;
         }

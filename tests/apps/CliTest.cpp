@@ -51,6 +51,27 @@ TEST(Cli, CheckPrintsTheThreeRRRNumbers)
     EXPECT_NE(r.out.find("velocity equation L: 9 x 12"), std::string::npos) << r.out;
 }
 
+TEST(Cli, CheckPrintsTheDimensionOfAHexapodProblemsNavigationManifold)
+{
+    // Without pose constraints, (6.13) is 84 equations in 90 variables; the sphere task (6.19) adds
+    // two parameters and six pose equations (n = 2), the sigma-free one five (n = 3).
+    const std::pair<const char *, const char *> cases[] = {
+        {"inria-left-hand", "84 equations in 90 variables"},
+        {"hexacrane-sphere", "90 equations in 92 variables"},
+        {"hexacrane-sphere-torsion", "89 equations in 92 variables"}};
+    const char *dimensions[] = {"dimension 6\n", "dimension 2\n", "dimension 3\n"};
+    for (int i = 0; i < 3; ++i)
+    {
+        const CliRun r = runCli("check " + singularis::test::modelPath(cases[i].first));
+        ASSERT_EQ(r.status, 0) << r.err;
+        const std::size_t line = r.out.find("navigation manifold: ");
+        ASSERT_NE(line, std::string::npos) << r.out;
+        const std::string text = r.out.substr(line, r.out.find('\n', line) + 1 - line);
+        EXPECT_NE(text.find(cases[i].second), std::string::npos) << text;
+        EXPECT_NE(text.find(dimensions[i]), std::string::npos) << text;
+    }
+}
+
 TEST(Cli, SolveConfigPrintsTheThreeSliderConfigurationAsJson)
 {
     const CliRun r = runCli("solve-config " + singularis::test::modelPath("three-slider-unequal") +
