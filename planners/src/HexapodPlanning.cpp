@@ -332,9 +332,8 @@ namespace singularis::planners
                                                                                       "ellipsoid within the force limits");
                 in.fail(node, message.str());
             }
-            if (!probe.inDomain(*x))
-                in.fail(node, std::string("the ") + what + " lies outside the domain: a pose coordinate or parameter out of "
-                                                           "its range, or closer to a limit than 'length_margin' / 'force_margin'");
+            if (const std::string violation = probe.domainViolation(*x); !violation.empty())
+                in.fail(node, std::string("the ") + what + " lies outside the domain: " + violation);
         }
         return p;
     }

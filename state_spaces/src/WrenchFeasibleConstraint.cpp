@@ -1,6 +1,7 @@
 #include "singularis/state_spaces/WrenchFeasibleConstraint.h"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/LU>
@@ -87,6 +88,7 @@ namespace singularis::state_spaces
             bounds_.setLow(i, lo - margin);
             bounds_.setHigh(i, hi + margin);
         };
+        poseRanges_ = domain.pose;
         for (int c = 0; c < 6; ++c)
             set(c, domain.pose[c].lo, domain.pose[c].hi);
         for (int i = 0; i < 18; ++i)
@@ -341,6 +343,46 @@ namespace singularis::state_spaces
             if (!(x[i] >= bounds_.low[i] && x[i] <= bounds_.high[i]))
                 return false;
         return true;
+    }
+
+    std::string WrenchFeasibleConstraint::domainViolation(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    {
+        static const char *const pose[] = {"x", "y", "z", "phi", "theta", "sigma"};
+        for (int i = 0; i < static_cast<int>(n_); ++i)
+        {
+            if (x[i] >= bounds_.low[i] && x[i] <= bounds_.high[i])
+                continue;
+            std::ostringstream s;
+            const auto range = [&s](const solver::Interval &r) { s << " outside its range [" << r.lo << ", " << r.hi << "]"; };
+            const int leg = (i - kD) % 6 + 1;
+            if (i < 6)
+            {
+                s << pose[i] << " = " << x[i];
+                range(poseRanges_[static_cast<std::size_t>(i)]);
+                if (i == 3)
+                    s << " (the azimuth lies in [0, pi], Sect. 6.4.1: (phi + pi, -theta) is the same rotation)";
+            }
+            else if (i >= kOmega)
+            {
+                const auto j = static_cast<std::size_t>(i - kOmega);
+                s << "the parameter " << pose_.parameterNames[j] << " = " << x[i];
+                range(pose_.parameterRanges[j]);
+            }
+            else if (i >= kD && i < kG)
+                s << "leg " << leg << "'s length " << x[i] << " is outside its limits";
+            else if (i >= kG && i < kF0)
+                s << "leg " << leg << "'s length " << x[kD + leg - 1] << " is closer to a limit than 'length_margin'";
+            else if (i >= kF0 && i < kV)
+                s << "leg " << leg << "'s force " << x[i] << " (at the wrench centre) is outside its limits";
+            else if (i >= kS && i < kT)
+                s << "leg " << (i - kS) + 1 << "'s force range reaches nearer its lower limit than 'force_margin'";
+            else if (i >= kT && i < kOmega)
+                s << "leg " << (i - kT) + 1 << "'s force range reaches nearer its upper limit than 'force_margin'";
+            else
+                s << "variable " << i << " = " << x[i] << " of (6.13)";
+            return s.str();
+        }
+        return {};
     }
 
     std::shared_ptr<ompl::base::RealVectorStateSpace> WrenchFeasibleConstraint::createAmbientSpace() const

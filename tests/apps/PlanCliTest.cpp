@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <tuple>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -438,6 +439,25 @@ TEST(PlanCli, HexacraneSphereTaskIsSolvedAndEveryStateVerified)  // Sect. 6.4.2
     // The arc cost (6.20) of the path is at least the great circle from q2 to q3.
     const double c = std::sin(0.75) * std::sin(0.75) * std::cos(2.08) + std::cos(0.75) * std::cos(0.75);
     EXPECT_GT(j["cost"].get<double>(), 130 * std::acos(c));
+}
+
+TEST(PlanCli, AHexapodStartOrGoalOutsideTheDomainIsToldWhichCoordinate)
+{
+    const std::string model = readText(singularis::test::modelPath("inria-left-hand"));
+    for (const auto &[from, to, expected] :
+         {std::tuple<std::string, std::string, std::string>{"domain: {x: [-0.3, 0.3]", "domain: {x: [-0.3, 0.03]",
+                                                            "the goal lies outside the domain: x = 0.05 outside its range [-0.3, 0.03]"},
+          {"start: {x: 0, y: 0, z: 0.55, phi: 0.5", "start: {x: 0, y: 0, z: 0.55, phi: -0.5",
+           "the start lies outside the domain: phi = -0.5 outside its range [0, 3.14159] (the azimuth lies in [0, pi]"}})
+    {
+        std::string text = model;
+        ASSERT_NE(text.find(from), std::string::npos) << from;
+        const std::string file = scratch("inria-outside.yaml");
+        std::ofstream(file) << text.replace(text.find(from), from.size(), to);
+        const CliRun r = runCli("check " + file);
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    }
 }
 
 TEST(PlanCli, HexapodPlanningKeysAreValidated)

@@ -90,6 +90,10 @@ namespace singularis::state_spaces
             return bounds_;
         }
         bool inDomain(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+        /** Why x is not in D, naming the first variable out of its range in the file's terms (a
+            pose coordinate or parameter, or a leg nearer a length or force limit than the
+            margins allow); empty when x ∈ D. */
+        std::string domainViolation(const Eigen::Ref<const Eigen::VectorXd> &x) const;
         /** A RealVectorStateSpace over D. */
         std::shared_ptr<ompl::base::RealVectorStateSpace> createAmbientSpace() const;
 
@@ -104,6 +108,7 @@ namespace singularis::state_spaces
         mechanisms::Hexapod hexapod_;
         PoseConstraints pose_;
         std::vector<std::vector<solver::Expression>> userDerivatives_;  ///< [equation][variable 0..6+k)
+        std::array<solver::Interval, 6> poseRanges_;  ///< of D, as given
         ompl::base::RealVectorBounds bounds_;
         mechanisms::Matrix6d Ek_;   ///< E in the wrench frame
         mechanisms::Vector6d w0k_;  ///< w0 in the wrench frame
