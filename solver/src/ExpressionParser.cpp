@@ -264,8 +264,8 @@ namespace singularis::solver
                 if (accept(TokenType::RightParenthesis))
                     return true;
                 if (peek().type == TokenType::End)
-                    fail(peek(), "unbalanced parenthesis: expected ')' to close the '(' at column " +
-                                     std::to_string(open.column));
+                    fail(peek(), "unbalanced parenthesis: expected ')' to close the '(' that is character " +
+                                     std::to_string(open.column + 1) + " of the expression");
                 return false;
             }
 

@@ -309,6 +309,7 @@ TEST(ExpressionTest, ReportsErrorsWithColumns)
     expectError("3 * (x + )", 9, "expected an expression after '+'");
     expectError("(x + y", 6, "unbalanced parenthesis: expected ')'");
     expectError("sin(x", 5, "unbalanced parenthesis: expected ')'");
+    expectError("2*sin(x", 7, "the '(' that is character 6 of the expression");
     expectError("x)", 1, "unbalanced parenthesis");
     expectError("x * L3", 4, "unknown symbol 'L3'");
     expectError("x # y", 2, "unexpected character '#'");
