@@ -72,8 +72,12 @@ namespace singularis::apps
                 pose[k] = value;
                 given[k] = true;
             }
-            if (std::count(given.begin(), given.end(), true) != 6)
-                throw UsageError{"--fix must give the four pose coordinates that are not --axes"};
+            std::string missing;
+            for (int k = 0; k < 6; ++k)
+                if (!given[k])
+                    missing += (missing.empty() ? "" : ", ") + kPose[static_cast<std::size_t>(k)];
+            if (!missing.empty())
+                throw UsageError{"--fix must give the four pose coordinates that are not --axes (missing: " + missing + ")"};
             if (vm["resolution"].as<int>() < 2 || vm["resolution"].as<int>() > 2000)
                 throw UsageError{"--resolution must be between 2 and 2000"};
         }

@@ -588,7 +588,8 @@ TEST(PlanCli, WrenchSliceMapsTheThreeRegions)  // Fig. 6.7
     const CliRun bad = runCli("wrench-slice " + singularis::test::modelPath("hexacrane-sphere") +
                               " --axes x,z --range -300:300,150:550 --fix y=0 --svg " + svg);
     EXPECT_EQ(bad.status, 2);
-    EXPECT_NE(bad.err.find("--fix must give"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("--fix must give the four pose coordinates that are not --axes (missing: phi, theta, sigma)"),
+              std::string::npos) << bad.err;
     // A mechanism file is not a hexapod file: said so, not "unknown key 'kind'".
     const CliRun mechanism = runCli("wrench-slice " + singularis::test::modelPath("three-rrr") +
                                     " --axes x,y --range 0:1,0:1 --fix z=0,phi=0,theta=0,sigma=0 --svg " + svg);
