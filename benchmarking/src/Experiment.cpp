@@ -11,6 +11,7 @@
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/util/Time.h>
 #include <ompl/util/Console.h>
 
 #include "singularis/benchmarking/PathVerification.h"
@@ -99,12 +100,17 @@ namespace singularis::benchmarking
         auto *atlasSpace = dynamic_cast<ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get());
         double cpuStart = 0.0;
         std::map<std::string, unsigned> runs;  // runs finished per planner
-        benchmark.setPreRunEvent([atlasSpace, &cpuStart](const ompl::base::PlannerPtr &) {
+        const std::shared_ptr<state_spaces::MechanismConstraint> constraint = context.constraint;
+        benchmark.setPreRunEvent([atlasSpace, &cpuStart, constraint, &request](const ompl::base::PlannerPtr &) {
             if (atlasSpace)
                 atlasSpace->clear();  // keeps the anchors at start and goal
             cpuStart = processSeconds();
+            // The run's time limit also ends OMPL's geodesic walks (see planners::solveUntil).
+            const ompl::time::point deadline = ompl::time::now() + ompl::time::seconds(request.maxTime);
+            constraint->setProjectionStop([deadline] { return ompl::time::now() > deadline; });
         });
         benchmark.setPostRunEvent([&](const ompl::base::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run) {
+            constraint->setProjectionStop({});
             run["cpu time REAL"] = real(processSeconds() - cpuStart);
             std::size_t charts = atlasSpace ? atlasSpace->getChartCount() : 0;
             bool noPath = false;
