@@ -241,11 +241,10 @@ namespace singularis::planners
         }
         else
         {
-            // A key is the sorted list of n − 2 faces, packed: equal keys are
-            // equal lists, so a match needs no check. Keys are grouped in an open-addressing table
-            // (linear probing, no deletion: all entries of one key lie in the run that starts at
-            // its home slot). Its first `slots` entries are in use; those of earlier calls (another
-            // stamp) are empty.
+            // A key is the sorted list of n − 2 faces, packed: equal keys are equal lists, so a
+            // match needs no check. Keys are grouped in an open-addressing table (linear probing,
+            // no deletion: all entries of one key lie in the run that starts at its home slot). Its
+            // first `slots` entries are in use; those of earlier calls (another stamp) are empty.
             const std::size_t estimate = static_cast<std::size_t>(m) * static_cast<std::size_t>(n);
             std::size_t slots = 64;
             while (slots < 2 * estimate)
@@ -315,7 +314,7 @@ namespace singularis::planners
             // their second position, and a stable counting sort by the first sorts them (unless
             // a degenerate vertex added all its pairs at once).
             bool sortedBySecond = true;
-            ws.chosen.resize(static_cast<std::size_t>(std::max(pick, 0)));
+            ws.chosen.resize(static_cast<std::size_t>(pick));  // n ≥ 3 here
             for (int pos = 0; pos < m; ++pos)
             {
                 const auto vertex = static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)]);
