@@ -15,8 +15,8 @@ namespace singularis::state_spaces
         Projections can be told to give up (setProjectionStop): OMPL's constrained state spaces walk
         a geodesic projection by projection without looking at the planner's termination condition
         (ConstrainedStateSpace::interpolate walks all the way to the sampled state), so that one
-        extension of an OMPL planner in a large ambient space could outlast its time limit by
-        minutes. */
+        extension of an OMPL planner in a large ambient space could outlast its time limit by most of
+        a minute (RRTConnect, 90-D hexapod spaces). */
     class MinimumNormConstraint : public ompl::base::Constraint
     {
     public:
