@@ -38,11 +38,8 @@ namespace singularis::planners
             return out;
         }
 
-        /** The pose constraints (6.14)–(6.15) must be independent at u: M's dimension is 6 + k
-            less their number. Fails at `where` (the pose equations, else 'fixed') otherwise. */
-        void requireIndependentPoseConstraints(const mechanisms::YamlReader &in, const YAML::Node &where,
-                                               const HexapodPlanningProblem &p, const Eigen::VectorXd &u,
-                                               const std::string &what)
+        /** The rank at u = (pose, ω) of the Jacobian of the pose constraints (6.14)–(6.15). */
+        int poseConstraintRank(const HexapodPlanningProblem &p, const Eigen::VectorXd &u)
         {
             const int n = static_cast<int>(u.size());
             const int m = static_cast<int>(p.pose.fixed.size() + p.pose.equations.size());
@@ -56,7 +53,18 @@ namespace singularis::planners
                     J(r, c) = e.derivative(c).evaluate(u.data());
                 ++r;
             }
-            const int rank = m == 0 ? 0 : static_cast<int>(Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(J).rank());
+            return m == 0 ? 0 : static_cast<int>(Eigen::ColPivHouseholderQR<Eigen::MatrixXd>(J).rank());
+        }
+
+        /** The pose constraints (6.14)–(6.15) must be independent at u (the start, the goal or
+            the centre of D, named by `what`): M's dimension is 6 + k less their number. Fails at
+            `where` (the pose equations, else 'fixed') otherwise. */
+        void requireIndependentPoseConstraints(const mechanisms::YamlReader &in, const YAML::Node &where,
+                                               const HexapodPlanningProblem &p, const Eigen::VectorXd &u,
+                                               const std::string &what)
+        {
+            const int m = static_cast<int>(p.pose.fixed.size() + p.pose.equations.size());
+            const int rank = poseConstraintRank(p, u);
             if (rank < m)
                 in.fail(where, "the pose constraints ('fixed' and 'pose_equations') are not independent: " +
                                    std::to_string(m) + " equations of rank " + std::to_string(rank) +
@@ -224,10 +232,21 @@ namespace singularis::planners
         }
         const int k = static_cast<int>(p.pose.parameterNames.size());
         const int rows = static_cast<int>(p.pose.fixed.size() + p.pose.equations.size());
+        Eigen::VectorXd mid(6 + k);  // the centre of D
+        for (int c = 0; c < 6; ++c)
+            mid[c] = p.domain.pose[c].mid();
+        for (int j = 0; j < k; ++j)
+            mid[6 + j] = p.pose.parameterRanges[j].mid();
         if (rows > 6 + k - 1)
-            in.fail(equations ? equations : planning["fixed"],
-                    "the pose constraints leave no motion: " + std::to_string(rows) + " equations in " +
-                        std::to_string(6 + k) + " pose coordinates and parameters");
+        {
+            // As many constraints as unknowns: no motion, unless some are redundant (their rank at
+            // the centre of D, a generic point, tells which).
+            const YAML::Node where = equations ? equations : planning["fixed"];
+            if (poseConstraintRank(p, mid) < 6 + k)
+                requireIndependentPoseConstraints(in, where, p, mid, "centre of the domain");
+            in.fail(where, "the pose constraints leave no motion: " + std::to_string(rows) + " equations in " +
+                               std::to_string(6 + k) + " pose coordinates and parameters");
+        }
 
         const YAML::Node costNode = planning["cost"];
         if (costNode && costNode.IsMap())
@@ -277,11 +296,6 @@ namespace singularis::planners
         }
 
         // The queries: completed by (6.14)–(6.15), then lifted to M and checked against D.
-        Eigen::VectorXd mid(6 + k);
-        for (int c = 0; c < 6; ++c)
-            mid[c] = p.domain.pose[c].mid();
-        for (int j = 0; j < k; ++j)
-            mid[6 + j] = p.pose.parameterRanges[j].mid();
         std::map<std::string, YAML::Node> nodes;
         for (const char *what : {"start", "goal"})
         {

@@ -476,7 +476,9 @@ TEST(PlanCli, HexapodPlanningKeysAreValidated)
     // wrong dimension (a 0-chart "timeout" had followed).
     for (const auto &[equation, expected] :
          {std::pair<std::string, std::string>{"2*z = 500", "are not independent: 5 equations of rank 4 at the start"},
-          {"1 = 1", "pose equation 1 names no pose coordinate or pose parameter"}})
+          {"1 = 1", "pose equation 1 names no pose coordinate or pose parameter"},
+          // As many equations as pose coordinates, one of them redundant: not "no motion".
+          {"2*z = 500\", \"phi = theta", "are not independent: 6 equations of rank 5 at the centre of the domain"}})
     {
         std::string robot = readText(singularis::test::modelPath("robocrane-rotation"));
         const std::string at = "  start: {phi: 3.0";
