@@ -240,7 +240,7 @@ namespace singularis::planners
         if (rows > 6 + k - 1)
         {
             // As many constraints as unknowns: no motion, unless some are redundant (their rank at
-            // the centre of D, a generic point, tells which).
+            // the centre of D, a generic point, tells whether).
             const YAML::Node where = equations ? equations : planning["fixed"];
             if (poseConstraintRank(p, mid) < 6 + k)
                 requireIndependentPoseConstraints(in, where, p, mid, "centre of the domain");
