@@ -6,7 +6,6 @@
 
 #include <Eigen/LU>
 
-
 namespace singularis::state_spaces
 {
     namespace
@@ -337,52 +336,54 @@ namespace singularis::state_spaces
         return x;
     }
 
-    bool WrenchFeasibleConstraint::inDomain(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    int WrenchFeasibleConstraint::firstOutsideDomain(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
         for (int i = 0; i < static_cast<int>(n_); ++i)
             if (!(x[i] >= bounds_.low[i] && x[i] <= bounds_.high[i]))
-                return false;
-        return true;
+                return i;
+        return -1;
+    }
+
+    bool WrenchFeasibleConstraint::inDomain(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    {
+        return firstOutsideDomain(x) < 0;
     }
 
     std::string WrenchFeasibleConstraint::domainViolation(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
         static const char *const pose[] = {"x", "y", "z", "phi", "theta", "sigma"};
-        for (int i = 0; i < static_cast<int>(n_); ++i)
+        const int i = firstOutsideDomain(x);
+        if (i < 0)
+            return {};
+        std::ostringstream s;
+        const auto range = [&s](const solver::Interval &r) { s << " outside its range [" << r.lo << ", " << r.hi << "]"; };
+        const int leg = (i - kD) % 6 + 1;  // in the blocks of six per leg from kD on
+        if (i < 6)
         {
-            if (x[i] >= bounds_.low[i] && x[i] <= bounds_.high[i])
-                continue;
-            std::ostringstream s;
-            const auto range = [&s](const solver::Interval &r) { s << " outside its range [" << r.lo << ", " << r.hi << "]"; };
-            const int leg = (i - kD) % 6 + 1;
-            if (i < 6)
-            {
-                s << pose[i] << " = " << x[i];
-                range(poseRanges_[static_cast<std::size_t>(i)]);
-                if (i == 3)
-                    s << " (the azimuth lies in [0, pi], Sect. 6.4.1: (phi + pi, -theta) is the same rotation)";
-            }
-            else if (i >= kOmega)
-            {
-                const auto j = static_cast<std::size_t>(i - kOmega);
-                s << "the parameter " << pose_.parameterNames[j] << " = " << x[i];
-                range(pose_.parameterRanges[j]);
-            }
-            else if (i >= kD && i < kG)
-                s << "leg " << leg << "'s length " << x[i] << " is outside its limits";
-            else if (i >= kG && i < kF0)
-                s << "leg " << leg << "'s length " << x[kD + leg - 1] << " is closer to a limit than 'length_margin'";
-            else if (i >= kF0 && i < kV)
-                s << "leg " << leg << "'s force " << x[i] << " (at the wrench centre) is outside its limits";
-            else if (i >= kS && i < kT)
-                s << "leg " << (i - kS) + 1 << "'s force range reaches nearer its lower limit than 'force_margin'";
-            else if (i >= kT && i < kOmega)
-                s << "leg " << (i - kT) + 1 << "'s force range reaches nearer its upper limit than 'force_margin'";
-            else
-                s << "variable " << i << " = " << x[i] << " of (6.13)";
-            return s.str();
+            s << pose[i] << " = " << x[i];
+            range(poseRanges_[static_cast<std::size_t>(i)]);
+            if (i == 3)
+                s << " (the azimuth lies in [0, pi], Sect. 6.4.1: (phi + pi, -theta) is the same rotation)";
         }
-        return {};
+        else if (i >= kOmega)
+        {
+            const auto j = static_cast<std::size_t>(i - kOmega);
+            s << "the parameter " << pose_.parameterNames[j] << " = " << x[i];
+            range(pose_.parameterRanges[j]);
+        }
+        else if (i >= kD && i < kG)
+            s << "leg " << leg << "'s length " << x[i] << " is outside its limits";
+        else if (i >= kG && i < kF0)
+            s << "leg " << leg << "'s length " << x[kD + leg - 1] << " is closer to a limit than 'length_margin'";
+        else if (i >= kF0 && i < kV)
+            s << "leg " << leg << "'s force " << x[i] << " (at the wrench centre) is outside its limits";
+        else if (i >= kS && i < kT)
+            s << "leg " << leg << "'s force range reaches nearer its lower limit than 'force_margin'";
+        else if (i >= kT && i < kOmega)
+            s << "leg " << leg << "'s force range reaches nearer its upper limit than 'force_margin'";
+        else
+            s << "variable " << i << " = " << x[i] << " of (6.13)";
+        return s.str();
     }
 
     std::shared_ptr<ompl::base::RealVectorStateSpace> WrenchFeasibleConstraint::createAmbientSpace() const

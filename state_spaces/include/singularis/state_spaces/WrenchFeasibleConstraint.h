@@ -104,6 +104,8 @@ namespace singularis::state_spaces
         /** J and, when `derivatives`, ∂J/∂x_k for the 30 variables p, ψ, dvec, d (in that order). */
         void legJacobian(const Eigen::Ref<const Eigen::VectorXd> &x, bool derivatives) const;
         const double *userVariables(const Eigen::Ref<const Eigen::VectorXd> &x) const;
+        /** The first variable of x outside D (-1: none). */
+        int firstOutsideDomain(const Eigen::Ref<const Eigen::VectorXd> &x) const;
 
         mechanisms::Hexapod hexapod_;
         PoseConstraints pose_;
