@@ -126,12 +126,13 @@ namespace singularis::apps
             }
         }
         const bool any = !states.empty();
-        json["det_J_sign_changes"] = signChanges;
+        // No states (timeout, no_path): nothing was verified, so the counts are null, not 0.
+        json["det_J_sign_changes"] = any ? nlohmann::json(signChanges) : nlohmann::json(nullptr);
         json["residual_max"] = any ? jsonNumber(residual) : nlohmann::json(nullptr);
         json["length"] = any ? jsonNumber(length) : nlohmann::json(nullptr);
         json["cost"] = any ? jsonNumber(costLength) : nlohmann::json(nullptr);
         json["verification"] = {{"wrenches_per_state", 500},
-                                {"feasible_states", feasible},
+                                {"feasible_states", any ? nlohmann::json(feasible) : nlohmann::json(nullptr)},
                                 {"min_length_margin", any ? jsonNumber(lengthMargin) : nlohmann::json(nullptr)},
                                 {"min_force_margin", any ? jsonNumber(forceMargin) : nlohmann::json(nullptr)},
                                 {"force_range", any ? nlohmann::json::array({jsonNumber(fMin), jsonNumber(fMax)})

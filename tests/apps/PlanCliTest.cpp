@@ -503,8 +503,14 @@ TEST(PlanCli, AnOmplPlannerOnAHexapodStopsAtItsTimeLimit)
                             " --planner ompl:RRTConnect --time-limit 2 --out " + out);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
     EXPECT_EQ(r.status, 1) << r.err;
-    EXPECT_EQ(readJson(out)["status"], "timeout");
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "timeout");
     EXPECT_LT(seconds, 12.0) << r.err;
+    // Without states nothing was verified: the counts are null like the margins, not 0.
+    EXPECT_TRUE(j["states"].empty());
+    EXPECT_TRUE(j["det_J_sign_changes"].is_null());
+    EXPECT_TRUE(j["verification"]["feasible_states"].is_null());
+    EXPECT_TRUE(j["verification"]["min_force_margin"].is_null());
 }
 
 TEST(PlanCli, AnOmplPlannerOnTheAtlasSpaceOfAHexapodReportsItsCharts)
