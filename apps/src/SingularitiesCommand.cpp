@@ -173,7 +173,6 @@ namespace singularis::apps
         try
         {
             set = mechanisms::parseSingularitySet(vm["set"].as<std::string>());
-            fixed = mechanisms::parseAssignments(vm["fix"].as<std::string>());
         }
         catch (const std::invalid_argument &e)
         {
@@ -229,6 +228,14 @@ namespace singularis::apps
         checkOutputs(targets);
 
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
+        try  // after the file: the values may use its constants
+        {
+            fixed = mechanisms::parseAssignments(vm["fix"].as<std::string>(), file.constants);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw UsageError{std::string(e.what()) + "\n" + kUsage};
+        }
         mechanisms::requireIndependentEquations(file, mechanisms::checkMobility(file),
                                                 "the singularity systems");
         const mechanisms::Formulation &f = *file.formulation;

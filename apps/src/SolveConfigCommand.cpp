@@ -24,18 +24,18 @@ namespace singularis::apps
             "seed", po::value<std::string>()->default_value(""),
             "named coordinates of a nearby configuration, name=value,... (default: the file's seed)");
         const po::variables_map vm = parseCommandLine(args, options, "file", usage);
+        const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         std::map<std::string, double> fixed, seed;
-        try
+        try  // after the file: the values may use its constants
         {
-            fixed = mechanisms::parseAssignments(vm["inputs"].as<std::string>());
-            seed = mechanisms::parseAssignments(vm["seed"].as<std::string>());
+            fixed = mechanisms::parseAssignments(vm["inputs"].as<std::string>(), file.constants);
+            seed = mechanisms::parseAssignments(vm["seed"].as<std::string>(), file.constants);
         }
         catch (const std::invalid_argument &e)
         {
             throw UsageError{std::string(e.what()) + "\n" + usage};
         }
 
-        const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         mechanisms::checkMobility(file);
         const mechanisms::Formulation &f = *file.formulation;
         for (const auto *values : {&fixed, &seed})

@@ -27,20 +27,19 @@ namespace singularis::apps
             "named coordinates of the configuration, name=value,... (the rest completed by Newton)")(
             "seed", po::value<std::string>()->default_value(""), "named coordinates of a nearby configuration");
         const po::variables_map vm = parseCommandLine(args, options, "file", usage);
+        // A planning problem's `fixed` slice is where its on-demand box sets are computed.
+        const std::string path = vm["file"].as<std::string>();
+        mechanisms::MechanismFile file = mechanisms::loadMechanismFile(path);
         std::map<std::string, double> coords, seed;
-        try
+        try  // after the file: the values may use its constants
         {
-            coords = mechanisms::parseAssignments(vm["coords"].as<std::string>());
-            seed = mechanisms::parseAssignments(vm["seed"].as<std::string>());
+            coords = mechanisms::parseAssignments(vm["coords"].as<std::string>(), file.constants);
+            seed = mechanisms::parseAssignments(vm["seed"].as<std::string>(), file.constants);
         }
         catch (const std::invalid_argument &e)
         {
             throw UsageError{std::string(e.what()) + "\n" + usage};
         }
-
-        // A planning problem's `fixed` slice is where its on-demand box sets are computed.
-        const std::string path = vm["file"].as<std::string>();
-        mechanisms::MechanismFile file = mechanisms::loadMechanismFile(path);
         std::vector<solver::Expression> fixed;
         if (file.root["planning"])
         {

@@ -25,12 +25,13 @@ namespace singularis::apps
             return it == kPose.end() ? -1 : static_cast<int>(it - kPose.begin());
         }
 
-        std::pair<double, double> range(const std::string &text)
+        std::pair<double, double> range(const std::string &text, const std::map<std::string, double> &constants)
         {
             const auto colon = text.find(':');
             if (colon == std::string::npos)
                 throw UsageError{"expected a range lo:hi, got '" + text + "'"};
-            const auto values = mechanisms::parseAssignments("lo=" + text.substr(0, colon) + ",hi=" + text.substr(colon + 1));
+            const auto values =
+                mechanisms::parseAssignments("lo=" + text.substr(0, colon) + ",hi=" + text.substr(colon + 1), constants);
             if (!(values.at("lo") < values.at("hi")))
                 throw UsageError{"expected lo < hi in '" + text + "'"};
             return {values.at("lo"), values.at("hi")};
@@ -49,6 +50,8 @@ namespace singularis::apps
             "resolution", po::value<int>()->default_value(200), "cells per axis")(
             "svg", po::value<std::string>()->required(), "output");
         const po::variables_map vm = parseCommandLine(args, options, "file", usage);
+        // Loaded first: the values of --range and --fix may use the file's constants.
+        const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(vm["file"].as<std::string>());
         std::vector<int> axes;
         std::vector<std::pair<double, double>> ranges;
         mechanisms::Vector6d pose = mechanisms::Vector6d::Zero();
@@ -58,13 +61,13 @@ namespace singularis::apps
             for (std::string item; std::getline(a, item, ',');)
                 axes.push_back(poseIndex(item));
             for (std::string item; std::getline(r, item, ',');)
-                ranges.push_back(range(item));
+                ranges.push_back(range(item, file.constants));
             if (axes.size() != 2 || ranges.size() != 2 || axes[0] < 0 || axes[1] < 0 || axes[0] == axes[1])
                 throw UsageError{"--axes needs two different pose coordinates (x, y, z, phi, theta, sigma) and --range two ranges"};
             std::vector<bool> given(6, false);
             given[axes[0]] = given[axes[1]] = true;
             const std::string fix = vm["fix"].as<std::string>();
-            for (const auto &[name, value] : fix.empty() ? std::map<std::string, double>{} : mechanisms::parseAssignments(fix))
+            for (const auto &[name, value] : fix.empty() ? std::map<std::string, double>{} : mechanisms::parseAssignments(fix, file.constants))
             {
                 const int k = poseIndex(name);
                 if (k < 0 || given[k])
@@ -90,7 +93,6 @@ namespace singularis::apps
             throw UsageError{e.message + "\n" + usage};
         }
 
-        const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(vm["file"].as<std::string>());
         const int N = vm["resolution"].as<int>();
         std::vector<mechanisms::WrenchFeasibilityClass> cls(N * N);
         std::vector<double> det(N * N);

@@ -185,6 +185,7 @@ namespace singularis::mechanisms
         if (const YAML::Node d = root["description"])
             file.description = in.string(d, "'description'");
         in.readConstants(root["constants"]);
+        file.constants = in.constants();
         file.hexapod = readHexapod(in, in.require(root, "hexapod", "a hexapod file"));
         return file;
     }

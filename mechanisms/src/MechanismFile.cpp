@@ -252,6 +252,7 @@ namespace singularis::mechanisms
         if (const YAML::Node d = root["description"])
             file.description = in.string(d, "'description'");
         in.readConstants(root["constants"]);
+        file.constants = in.constants();
 
         const bool equationForm = root["variables"] || root["equations"];
         const bool jointForm = root["kind"] || root["links"] || root["joints"] || root["output"];
@@ -309,8 +310,13 @@ namespace singularis::mechanisms
         throw InputError(file.path, file.mobilityLine, file.mobilityColumn, message.str());
     }
 
-    std::map<std::string, double> parseAssignments(const std::string &text)
+    std::map<std::string, double> parseAssignments(const std::string &text, const std::map<std::string, double> &constants)
     {
+        const solver::SymbolResolver resolve = [&constants](const std::string &name) -> std::optional<solver::Expression> {
+            if (const auto c = constants.find(name); c != constants.end())
+                return solver::Expression(c->second);
+            return std::nullopt;
+        };
         std::map<std::string, double> values;
         std::stringstream items(text);
         std::string item;
@@ -325,7 +331,7 @@ namespace singularis::mechanisms
             try
             {
                 const solver::Expression e =
-                    solver::parseExpression(item.substr(eq + 1), [](const std::string &) { return std::nullopt; });
+                    solver::parseExpression(item.substr(eq + 1), resolve);
                 if (!e.isConstant() || !std::isfinite(e.constantValue()))
                     throw std::invalid_argument("");
                 values[name] = e.constantValue();

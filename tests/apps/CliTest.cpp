@@ -88,6 +88,19 @@ TEST(Cli, SolveConfigPrintsTheThreeSliderConfigurationAsJson)
     EXPECT_NEAR(j["det_Lz"].get<double>(), 4 * 0.8 * xC, 1e-9);
 }
 
+TEST(Cli, NamedValuesMayUseTheFilesConstants)
+{
+    // four-bar: lAB = 1, lBC = 3.5; the crank angle written with them is the same input.
+    const CliRun plain = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs A=pi/3");
+    const CliRun named = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs 'A=lBC*pi/(3*lBC*lAB)'");
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    ASSERT_EQ(named.status, 0) << named.err;
+    EXPECT_EQ(nlohmann::json::parse(named.out), nlohmann::json::parse(plain.out));
+    const CliRun unknown = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs A=lXY");
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("expected a finite number for 'A', got 'lXY'"), std::string::npos) << unknown.err;
+}
+
 TEST(Cli, SolveConfigReportsUnreachableInputs)
 {
     // |y_A| > L1: no assembly.

@@ -598,6 +598,16 @@ TEST(PlanCli, WrenchSliceMapsTheThreeRegions)  // Fig. 6.7
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("--fix must give the four pose coordinates that are not --axes (missing: phi, theta, sigma)"),
               std::string::npos) << bad.err;
+    // The values may use the file's constants (zc = 306, rs = 130): the same slice, cell by cell.
+    const CliRun named = runCli("wrench-slice " + singularis::test::modelPath("hexacrane-sphere") +
+                                " --axes x,z --range -300:300,150:zc+2*rs-16 --fix y=0*rs,phi=0,theta=0.35,sigma=0 "
+                                "--resolution 60 --svg " + svg);
+    ASSERT_EQ(named.status, 0) << named.err;
+    EXPECT_EQ(nlohmann::json::parse(named.out), j);
+    const CliRun unknown = runCli("wrench-slice " + singularis::test::modelPath("hexacrane-sphere") +
+                                  " --axes x,z --range -300:300,150:550 --fix y=0,phi=0,theta=tilt,sigma=0 --svg " + svg);
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("expected a finite number for 'theta', got 'tilt'"), std::string::npos) << unknown.err;
     // A mechanism file is not a hexapod file: said so, not "unknown key 'kind'".
     const CliRun mechanism = runCli("wrench-slice " + singularis::test::modelPath("three-rrr") +
                                     " --axes x,y --range 0:1,0:1 --fix z=0,phi=0,theta=0,sigma=0 --svg " + svg);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 
 #include <yaml-cpp/yaml.h>
@@ -17,6 +18,7 @@ namespace singularis::mechanisms
         std::string name;
         std::string description;
         Hexapod hexapod;
+        std::map<std::string, double> constants;  ///< `constants:`, also for the CLI's name=value options
         YAML::Node root;  ///< the whole document, for the planning section
     };
 

@@ -18,6 +18,7 @@ namespace singularis::mechanisms
         std::string name;
         std::string description;
         std::map<std::string, double> seed;        ///< `seed:` named coordinates (may be empty)
+        std::map<std::string, double> constants;   ///< `constants:`, also for the CLI's name=value options
         std::shared_ptr<Formulation> formulation;  ///< Φ and L, equation or joint form
         YAML::Node root;                           ///< the whole document, for task sections
         int mobilityLine = 0;                      ///< where a mobility problem is reported
@@ -40,7 +41,8 @@ namespace singularis::mechanisms
         `who` names what needs it. */
     void requireIndependentEquations(const MechanismFile &file, const MobilityReport &report, const std::string &who);
 
-    /** Parses `name=value,name=value` (values may be expressions of `pi`); throws
-        std::invalid_argument with what was expected. */
-    std::map<std::string, double> parseAssignments(const std::string &text);
+    /** Parses `name=value,name=value` (values may be expressions of `pi` and of `constants`, a
+        file's); throws std::invalid_argument with what was expected. */
+    std::map<std::string, double> parseAssignments(const std::string &text,
+                                                   const std::map<std::string, double> &constants = {});
 }
