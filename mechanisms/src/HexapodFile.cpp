@@ -18,6 +18,21 @@ namespace singularis::mechanisms
             std::array<Eigen::Vector3d, 6> points;
             for (std::size_t i = 0; i < 6; ++i)
                 points[i] = in.vector(node[i], 3, "anchor " + std::to_string(i + 1) + " of '" + what + "'");
+            // Anchors on one line ℓ (or at one point): every leg line meets ℓ, so no leg force has a
+            // moment about ℓ and J (6.3) is singular at every pose.
+            Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+            for (const Eigen::Vector3d &p : points)
+                centre += p / 6.0;
+            Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+            for (const Eigen::Vector3d &p : points)
+                scatter += (p - centre) * (p - centre).transpose();
+            const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();  // ascending
+            const std::string singular = ": every leg meets it, so J (6.3) is singular at every pose and the legs can "
+                                         "balance no moment about it; spread the anchors out";
+            if (!(spread[2] > 1e-20 * std::max(1.0, centre.squaredNorm())))
+                in.fail(node, "the six anchors of '" + what + "' are one point" + singular);
+            if (!(spread[1] > 1e-10 * spread[2]))
+                in.fail(node, "the six anchors of '" + what + "' lie on one line" + singular);
             return points;
         }
 

@@ -297,7 +297,11 @@ INSTANTIATE_TEST_SUITE_P(Files, BadHexapodInput,
                                            BadHexapod{"hexapod-com-missing.yaml", 12, 11, "needs 'com"},
                                            BadHexapod{"hexapod-unknown-frame.yaml", 12, 66, "unknown wrench frame"},
                                            BadHexapod{"hexapod-unknown-key.yaml", 13, 3, "unknown key 'orientaton'"},
-                                           BadHexapod{"hexapod-contact-frame.yaml", 13, 72, "in the frame of 'wrench'"}));
+                                           BadHexapod{"hexapod-contact-frame.yaml", 13, 72, "in the frame of 'wrench'"},
+                                           BadHexapod{"hexapod-collinear-anchors.yaml", 9, 21,
+                                                      "anchors of 'platform_anchors' lie on one line"},
+                                           BadHexapod{"hexapod-coincident-anchors.yaml", 8, 17,
+                                                      "anchors of 'base_anchors' are one point"}));
 
 TEST(WrenchFeasibility, ExactClassificationAgreesWithTheSampledCheck)  // Fig. 6.7's colours
 {
