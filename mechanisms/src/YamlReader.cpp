@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <set>
 #include <vector>
 
@@ -22,6 +24,41 @@ namespace singularis::mechanisms
                     return false;
             return s != "pi" && s != "sin" && s != "cos" && s != "sqrt";
         }
+
+        /** yaml-cpp 0.7 takes a quoted scalar whose closing quote is missing to run to the end of
+            the file, swallowing the keys after it: such a scalar is found in the text (a quote at
+            its mark with no closing one after) and reported where it opens. */
+        void rejectUnterminatedQuotes(const std::string &path, const std::string &text, const YAML::Node &node)
+        {
+            if (node.IsMap())
+                for (const auto &kv : node)
+                {
+                    rejectUnterminatedQuotes(path, text, kv.first);
+                    rejectUnterminatedQuotes(path, text, kv.second);
+                }
+            else if (node.IsSequence())
+                for (const auto &item : node)
+                    rejectUnterminatedQuotes(path, text, item);
+            if (!node.IsScalar() || node.Mark().is_null())
+                return;
+            const YAML::Mark mark = node.Mark();
+            const auto open = static_cast<std::size_t>(mark.pos);
+            if (open >= text.size() || (text[open] != '"' && text[open] != '\''))
+                return;
+            const char quote = text[open];
+            for (std::size_t k = open + 1; k < text.size(); ++k)
+            {
+                if (quote == '"' && text[k] == '\\')
+                    ++k;  // an escape: \" does not close
+                else if (text[k] == quote && quote == '\'' && k + 1 < text.size() && text[k + 1] == '\'')
+                    ++k;  // '' is a quote inside '...'
+                else if (text[k] == quote)
+                    return;
+            }
+            throw InputError(path, mark.line + 1, mark.column + 1,
+                             std::string("malformed YAML: this quoted string has no closing ") + quote +
+                                 " (it would run to the end of the file)");
+        }
     }
 
     std::string joinNames(const std::vector<std::string> &items)
@@ -37,9 +74,13 @@ namespace singularis::mechanisms
         std::error_code status;
         if (std::filesystem::is_directory(path, status))
             throw InputError(path, 0, 0, "is a directory, not a YAML file");
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw InputError(path, 0, 0, "cannot read the file");
+        const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
         try
         {
-            const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(path);
+            const std::vector<YAML::Node> documents = YAML::LoadAll(text);
             if (documents.size() > 1)
             {
                 const YAML::Mark mark = documents[1].Mark();
@@ -48,11 +89,8 @@ namespace singularis::mechanisms
             }
             if (documents.empty() || documents.front().IsNull())
                 throw InputError(path, 1, 1, "the file is empty: expected a YAML map");
+            rejectUnterminatedQuotes(path, text, documents.front());
             return documents.front();
-        }
-        catch (const YAML::BadFile &)
-        {
-            throw InputError(path, 0, 0, "cannot read the file");
         }
         catch (const YAML::ParserException &e)
         {

@@ -37,6 +37,7 @@ namespace
         {"auxiliary-all.yaml", "at least one variable that is not auxiliary"},
         {"empty.yaml", "the file is empty"},
         {"two-documents.yaml", "a second YAML document"},
+        {"unterminated-quote.yaml", "this quoted string has no closing \""},
     };
 }
 
