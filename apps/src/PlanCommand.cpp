@@ -203,9 +203,11 @@ namespace singularis::apps
         }
         out["residual_max"] = report.states.empty() ? nlohmann::json(nullptr) : jsonNumber(residual);
         out["length"] = report.states.empty() ? nlohmann::json(nullptr) : jsonNumber(length);
-        out["det_Ly_sign_changes"] = signChanges;
+        // No states (timeout, no_path): no sign was seen to change or not.
+        const auto count = [&report](int n) { return report.states.empty() ? nlohmann::json(nullptr) : nlohmann::json(n); };
+        out["det_Ly_sign_changes"] = count(signChanges);
         if (detLz)
-            out["det_Lz_sign_changes"] = signChangesLz;
+            out["det_Lz_sign_changes"] = count(signChangesLz);
         out["charts"] = report.charts;
         out["time_s"] = report.seconds;
         out["search_time_s"] = report.searchSeconds ? jsonNumber(*report.searchSeconds) : nlohmann::json(nullptr);

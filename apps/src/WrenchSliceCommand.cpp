@@ -19,8 +19,10 @@ namespace singularis::apps
     {
         const std::vector<std::string> kPose = {"x", "y", "z", "phi", "theta", "sigma"};
 
-        int poseIndex(const std::string &name)
+        int poseIndex(std::string name)
         {
+            name.erase(0, name.find_first_not_of(" \t"));  // "x, z" names z
+            name.erase(name.find_last_not_of(" \t") + 1);
             const auto it = std::find(kPose.begin(), kPose.end(), name);
             return it == kPose.end() ? -1 : static_cast<int>(it - kPose.begin());
         }

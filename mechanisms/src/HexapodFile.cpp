@@ -1,5 +1,6 @@
 #include "singularis/mechanisms/HexapodFile.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
@@ -20,12 +21,17 @@ namespace singularis::mechanisms
                 points[i] = in.vector(node[i], 3, "anchor " + std::to_string(i + 1) + " of '" + what + "'");
             // Anchors on one line ℓ (or at one point): every leg line meets ℓ, so no leg force has a
             // moment about ℓ and J (6.3) is singular at every pose.
+            // In units of the largest coordinate, so that no square overflows.
+            double size = 0.0;
+            for (const Eigen::Vector3d &p : points)
+                size = std::max(size, p.lpNorm<Eigen::Infinity>());
+            size = size > 0.0 ? size : 1.0;
             Eigen::Vector3d centre = Eigen::Vector3d::Zero();
             for (const Eigen::Vector3d &p : points)
-                centre += p / 6.0;
+                centre += p / size / 6.0;
             Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
             for (const Eigen::Vector3d &p : points)
-                scatter += (p - centre) * (p - centre).transpose();
+                scatter += (p / size - centre) * (p / size - centre).transpose();
             const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvalues();  // ascending
             const std::string singular = ": every leg meets it, so J (6.3) is singular at every pose and the legs can "
                                          "balance no moment about it; spread the anchors out";
@@ -201,6 +207,13 @@ namespace singularis::mechanisms
             file.description = in.string(d, "'description'");
         in.readConstants(root["constants"]);
         file.constants = in.constants();
+        // The pose coordinates are the planning equations' variables: a constant may not hide one.
+        if (const YAML::Node constants = root["constants"])
+            for (const auto &kv : constants)
+                for (const char *pose : {"x", "y", "z", "phi", "theta", "sigma"})
+                    if (kv.first.Scalar() == pose)
+                        in.fail(kv.first, "constant '" + kv.first.Scalar() +
+                                              "' has the name of a pose coordinate (x, y, z, phi, theta, sigma): rename it");
         file.hexapod = readHexapod(in, in.require(root, "hexapod", "a hexapod file"));
         return file;
     }

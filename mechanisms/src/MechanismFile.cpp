@@ -244,6 +244,10 @@ namespace singularis::mechanisms
         const YAML::Node &root = file.root;
         if (!root.IsMap())
             in.fail(root, "expected a mechanism description (a map with 'name' and either 'variables'/'equations' or 'kind'/'links'/'joints')");
+        for (const auto &kv : root)
+            if (kv.first.Scalar() == "hexapod")
+                in.fail(kv.first, "this is a hexapod file (it has a 'hexapod:' section, docs/yaml-format.md §10), not a "
+                                  "mechanism file: hexapods are read by 'check', 'plan' and 'wrench-slice'");
         in.checkKeys(root, {"name", "description", "seed", "constants", "variables", "equations", "inputs", "outputs", "auxiliary",
                             "kind", "links", "joints", "output", "planning", "geometry", "world", "allow_collision",
                             "validity"},
@@ -325,7 +329,11 @@ namespace singularis::mechanisms
             const auto eq = item.find('=');
             if (eq == std::string::npos || eq == 0)
                 throw std::invalid_argument("expected name=value, got '" + item + "'");
-            const std::string name = item.substr(0, eq);
+            std::string name = item.substr(0, eq);  // spaces around the name are not part of it
+            name.erase(0, name.find_first_not_of(" \t"));
+            name.erase(name.find_last_not_of(" \t") + 1);
+            if (name.empty())
+                throw std::invalid_argument("expected name=value, got '" + item + "'");
             if (values.count(name))
                 throw std::invalid_argument("'" + name + "' is given twice");
             try

@@ -99,6 +99,17 @@ TEST(Cli, NamedValuesMayUseTheFilesConstants)
     const CliRun unknown = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs A=lXY");
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("expected a finite number for 'A', got 'lXY'"), std::string::npos) << unknown.err;
+    // Spaces around a name are not part of it.
+    const CliRun spaced = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs ' A = pi/3'");
+    ASSERT_EQ(spaced.status, 0) << spaced.err;
+    EXPECT_EQ(nlohmann::json::parse(spaced.out), nlohmann::json::parse(plain.out));
+}
+
+TEST(Cli, AMechanismCommandOnAHexapodFileSaysWhatItIs)
+{
+    const CliRun r = runCli("solve-config " + singularis::test::modelPath("hexacrane-sphere"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("hexacrane-sphere.yaml:24:1: this is a hexapod file"), std::string::npos) << r.err;
 }
 
 TEST(Cli, SolveConfigReportsUnreachableInputs)

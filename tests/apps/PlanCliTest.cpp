@@ -134,6 +134,10 @@ TEST(PlanCli, DisconnectedQueryReportsNoPathWithExitZero)  // Algorithm 5.1, lin
     EXPECT_EQ(j["status"], "no_path");
     EXPECT_TRUE(j["states"].empty());
     EXPECT_GT(j["charts"].get<int>(), 100);
+    // No path, so no sign was seen: null like the length, not 0.
+    EXPECT_TRUE(j["det_Ly_sign_changes"].is_null());
+    EXPECT_TRUE(j["det_Lz_sign_changes"].is_null());
+    EXPECT_TRUE(j["length"].is_null());
 }
 
 TEST(PlanCli, BothDeterminantsAndTheirSignChangesAreReported)
@@ -608,6 +612,16 @@ TEST(PlanCli, WrenchSliceMapsTheThreeRegions)  // Fig. 6.7
                                   " --axes x,z --range -300:300,150:550 --fix y=0,phi=0,theta=tilt,sigma=0 --svg " + svg);
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("expected a finite number for 'theta', got 'tilt'"), std::string::npos) << unknown.err;
+    // Anchors of size 1e155 are spread out like the file's: not taken for one point (the squares
+    // of their coordinates overflow).
+    std::string huge = readText(singularis::test::modelPath("hexacrane-sphere"));
+    huge.replace(huge.find("rb: 90 "), 7, "rb: 9e154 ");
+    huge.replace(huge.find("zb: -75 "), 8, "zb: -7.5e154 ");
+    const std::string hugeFile = scratch("huge-anchors.yaml");
+    std::ofstream(hugeFile) << huge;
+    const CliRun hugeRun = runCli("check " + hugeFile);
+    EXPECT_EQ(hugeRun.err.find("anchors of"), std::string::npos) << hugeRun.err;
+    EXPECT_NE(hugeRun.err.find("huge-anchors.yaml:"), std::string::npos) << hugeRun.err;
     // A mechanism file is not a hexapod file: said so, not "unknown key 'kind'".
     const CliRun mechanism = runCli("wrench-slice " + singularis::test::modelPath("three-rrr") +
                                     " --axes x,y --range 0:1,0:1 --fix z=0,phi=0,theta=0,sigma=0 --svg " + svg);

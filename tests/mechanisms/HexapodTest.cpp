@@ -301,7 +301,9 @@ INSTANTIATE_TEST_SUITE_P(Files, BadHexapodInput,
                                            BadHexapod{"hexapod-collinear-anchors.yaml", 9, 21,
                                                       "anchors of 'platform_anchors' lie on one line"},
                                            BadHexapod{"hexapod-coincident-anchors.yaml", 8, 17,
-                                                      "anchors of 'base_anchors' are one point"}));
+                                                      "anchors of 'base_anchors' are one point"},
+                                           BadHexapod{"hexapod-constant-pose-name.yaml", 6, 3,
+                                                      "constant 'z' has the name of a pose coordinate"}));
 
 TEST(WrenchFeasibility, ExactClassificationAgreesWithTheSampledCheck)  // Fig. 6.7's colours
 {
