@@ -1,5 +1,7 @@
 #include "singularis/mechanisms/YamlReader.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,26 +27,9 @@ namespace singularis::mechanisms
             return s != "pi" && s != "sin" && s != "cos" && s != "sqrt";
         }
 
-        /** yaml-cpp 0.7 takes a quoted scalar whose closing quote is missing to run to the end of
-            the file, swallowing the keys after it: such a scalar is found in the text (a quote at
-            its mark with no closing one after) and reported where it opens. */
-        void rejectUnterminatedQuotes(const std::string &path, const std::string &text, const YAML::Node &node)
+        /** Where the quoted scalar opened at text[open] closes, or npos. */
+        std::size_t closingQuote(const std::string &text, std::size_t open)
         {
-            if (node.IsMap())
-                for (const auto &kv : node)
-                {
-                    rejectUnterminatedQuotes(path, text, kv.first);
-                    rejectUnterminatedQuotes(path, text, kv.second);
-                }
-            else if (node.IsSequence())
-                for (const auto &item : node)
-                    rejectUnterminatedQuotes(path, text, item);
-            if (!node.IsScalar() || node.Mark().is_null())
-                return;
-            const YAML::Mark mark = node.Mark();
-            const auto open = static_cast<std::size_t>(mark.pos);
-            if (open >= text.size() || (text[open] != '"' && text[open] != '\''))
-                return;
             const char quote = text[open];
             for (std::size_t k = open + 1; k < text.size(); ++k)
             {
@@ -53,11 +38,128 @@ namespace singularis::mechanisms
                 else if (text[k] == quote && quote == '\'' && k + 1 < text.size() && text[k + 1] == '\'')
                     ++k;  // '' is a quote inside '...'
                 else if (text[k] == quote)
-                    return;
+                    return k;
             }
-            throw InputError(path, mark.line + 1, mark.column + 1,
-                             std::string("malformed YAML: this quoted string has no closing ") + quote +
+            return std::string::npos;
+        }
+
+        std::size_t skipTagsAndAnchors(const std::string &text, std::size_t k)
+        {
+            while (k < text.size() && (text[k] == '!' || text[k] == '&'))
+            {
+                while (k < text.size() && !std::isspace(static_cast<unsigned char>(text[k])))
+                    ++k;
+                while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k])))
+                    ++k;
+            }
+            return k;
+        }
+
+        /** The error of a quote at text[open] that does not close; `bom`: the length of a byte order
+            mark the text starts with, not counted in line 1's columns. */
+        [[noreturn]] void failUnterminated(const std::string &path, const std::string &text, std::size_t bom,
+                                           std::size_t open)
+        {
+            const std::size_t lineBegin = text.rfind('\n', open) + 1;  // npos + 1 = 0
+            const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(open), '\n');
+            const std::size_t column = open - lineBegin + 1 - (line == 0 ? bom : 0);
+            throw InputError(path, static_cast<int>(line) + 1, static_cast<int>(column),
+                             std::string("malformed YAML: this quoted string has no closing ") + text[open] +
                                  " (it would run to the end of the file)");
+        }
+
+        /** yaml-cpp 0.7 takes a quoted scalar whose closing quote is missing to run to the end of
+            the file, swallowing the keys after it: such a scalar is found in the text (a quote at
+            its mark, after any tag or anchor, with no closing one) and reported where it opens.
+            `offset` is that of yaml-cpp's positions in the text (3 after a UTF-8 byte order mark). */
+        void rejectUnterminatedQuotes(const std::string &path, const std::string &text, std::size_t offset,
+                                      const YAML::Node &node)
+        {
+            if (node.IsMap())
+                for (const auto &kv : node)
+                {
+                    rejectUnterminatedQuotes(path, text, offset, kv.first);
+                    rejectUnterminatedQuotes(path, text, offset, kv.second);
+                }
+            else if (node.IsSequence())
+                for (const auto &item : node)
+                    rejectUnterminatedQuotes(path, text, offset, item);
+            if (!node.IsScalar() || node.Mark().is_null())
+                return;
+            const std::size_t open = skipTagsAndAnchors(text, offset + static_cast<std::size_t>(node.Mark().pos));
+            if (open < text.size() && (text[open] == '"' || text[open] == '\'') && closingQuote(text, open) == std::string::npos)
+                failUnterminated(path, text, offset, open);
+        }
+
+        /** The first quoted scalar with no closing quote, by a light scan of the text (comments
+            and block scalars skipped; a quote opens a scalar only where one may start), or npos.
+            Only for placing yaml-cpp's errors, which such a quote sends to the end of the file. */
+        std::size_t unterminatedQuote(const std::string &text)
+        {
+            const std::size_t n = text.size();
+            const auto opens = [](char previous) { return std::string("\n:-[{,?").find(previous) != std::string::npos; };
+            char previous = '\n';  // the last significant character; '\n' at the start of a line
+            bool lineStart = true;
+            int lineIndent = 0, blockIndent = -1;  // a block scalar: the lines indented more belong to it
+            for (std::size_t k = 0; k < n; ++k)
+            {
+                const char c = text[k];
+                const std::size_t lineEnd = std::min(text.find('\n', k), n);
+                if (c == '\n')
+                {
+                    previous = '\n';
+                    lineStart = true;
+                    continue;
+                }
+                if (lineStart)
+                {
+                    const std::size_t first = std::min(text.find_first_not_of(" \t", k), n);
+                    const int indent = static_cast<int>(first - k);
+                    lineStart = false;
+                    if (blockIndent >= 0 && (first >= lineEnd || indent > blockIndent))
+                    {
+                        k = lineEnd - 1;  // a line of the block scalar (or blank)
+                        continue;
+                    }
+                    blockIndent = -1;
+                    lineIndent = indent;
+                    k = first - 1;
+                    continue;
+                }
+                if (c == ' ' || c == '\t' || c == '\r')
+                    continue;
+                if (c == '#' && (text[k - 1] == ' ' || text[k - 1] == '\t' || previous == '\n'))
+                {
+                    k = lineEnd - 1;  // a comment
+                    continue;
+                }
+                if (opens(previous))
+                {
+                    if (c == '"' || c == '\'')
+                    {
+                        const std::size_t close = closingQuote(text, k);
+                        if (close == std::string::npos)
+                            return k;
+                        k = close;
+                        previous = c;
+                        continue;
+                    }
+                    if (c == '|' || c == '>')
+                    {
+                        blockIndent = lineIndent;
+                        k = lineEnd - 1;
+                        continue;
+                    }
+                    if (c == '!' || c == '&' || c == '*')
+                    {
+                        while (k + 1 < lineEnd && !std::isspace(static_cast<unsigned char>(text[k + 1])))
+                            ++k;  // a tag, anchor or alias: what follows may still open a scalar
+                        continue;
+                    }
+                }
+                previous = c;
+            }
+            return std::string::npos;
         }
     }
 
@@ -78,6 +180,7 @@ namespace singularis::mechanisms
         if (!in)
             throw InputError(path, 0, 0, "cannot read the file");
         const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        const std::size_t bom = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0;  // yaml-cpp's positions start after it
         try
         {
             const std::vector<YAML::Node> documents = YAML::LoadAll(text);
@@ -89,11 +192,14 @@ namespace singularis::mechanisms
             }
             if (documents.empty() || documents.front().IsNull())
                 throw InputError(path, 1, 1, "the file is empty: expected a YAML map");
-            rejectUnterminatedQuotes(path, text, documents.front());
+            rejectUnterminatedQuotes(path, text, bom, documents.front());
             return documents.front();
         }
         catch (const YAML::ParserException &e)
         {
+            // An unclosed quote makes yaml-cpp fail at the end of a flow collection or of the file.
+            if (const std::size_t open = unterminatedQuote(text); open != std::string::npos)
+                failUnterminated(path, text, bom, open);
             throw InputError(path, e.mark.line + 1, e.mark.column + 1, "malformed YAML: " + e.msg);
         }
     }

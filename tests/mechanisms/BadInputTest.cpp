@@ -12,6 +12,7 @@ namespace
     {
         const char *file;
         const char *expected;  ///< a phrase of the message
+        int line = 0, column = 0;  ///< where, when checked
     };
 
     void PrintTo(const BadFile &f, std::ostream *os)
@@ -37,7 +38,9 @@ namespace
         {"auxiliary-all.yaml", "at least one variable that is not auxiliary"},
         {"empty.yaml", "the file is empty"},
         {"two-documents.yaml", "a second YAML document"},
-        {"unterminated-quote.yaml", "this quoted string has no closing \""},
+        {"unterminated-quote.yaml", "this quoted string has no closing \"", 4, 14},
+        {"unterminated-quote-tagged.yaml", "this quoted string has no closing \"", 9, 20},
+        {"unterminated-quote-flow.yaml", "this quoted string has no closing '", 5, 13},
     };
 }
 
@@ -59,6 +62,11 @@ TEST_P(BadInput, GivesOneClearErrorWithFileLineAndColumn)
         EXPECT_EQ(e.file(), path);
         EXPECT_GT(e.line(), 0) << e.what();
         EXPECT_GT(e.column(), 0) << e.what();
+        if (GetParam().line > 0)
+        {
+            EXPECT_EQ(e.line(), GetParam().line) << e.what();
+            EXPECT_EQ(e.column(), GetParam().column) << e.what();
+        }
         EXPECT_NE(e.message().find(GetParam().expected), std::string::npos) << e.what();
         EXPECT_EQ(std::string(e.what()).rfind(path + ":" + std::to_string(e.line()) + ":" + std::to_string(e.column()) + ": ", 0), 0u);
     }
