@@ -336,6 +336,7 @@ namespace singularis::mechanisms
                 throw std::invalid_argument("expected name=value, got '" + item + "'");
             if (values.count(name))
                 throw std::invalid_argument("'" + name + "' is given twice");
+            const std::string expected = "expected a finite number for '" + name + "', got '" + item.substr(eq + 1) + "'";
             try
             {
                 const solver::Expression e =
@@ -344,9 +345,13 @@ namespace singularis::mechanisms
                     throw std::invalid_argument("");
                 values[name] = e.constantValue();
             }
+            catch (const solver::ExpressionError &e)
+            {
+                throw std::invalid_argument(expected + ": " + e.what());  // e.g. an unknown symbol
+            }
             catch (const std::exception &)
             {
-                throw std::invalid_argument("expected a finite number for '" + name + "', got '" + item.substr(eq + 1) + "'");
+                throw std::invalid_argument(expected);
             }
         }
         return values;

@@ -98,7 +98,7 @@ TEST(Cli, NamedValuesMayUseTheFilesConstants)
     EXPECT_EQ(nlohmann::json::parse(named.out), nlohmann::json::parse(plain.out));
     const CliRun unknown = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs A=lXY");
     EXPECT_EQ(unknown.status, 2);
-    EXPECT_NE(unknown.err.find("expected a finite number for 'A', got 'lXY'"), std::string::npos) << unknown.err;
+    EXPECT_NE(unknown.err.find("expected a finite number for 'A', got 'lXY': unknown symbol 'lXY'"), std::string::npos) << unknown.err;
     // Spaces around a name are not part of it.
     const CliRun spaced = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs ' A = pi/3'");
     ASSERT_EQ(spaced.status, 0) << spaced.err;
