@@ -104,7 +104,7 @@ namespace singularis::mechanisms
             for (std::size_t k = 0; k < n; ++k)
             {
                 const char c = text[k];
-                const std::size_t lineEnd = std::min(text.find('\n', k), n);
+                const std::size_t lineEnd = std::min(text.find('\n', k), n);  // (lines are short; an error path)
                 if (c == '\n')
                 {
                     previous = '\n';
@@ -128,7 +128,7 @@ namespace singularis::mechanisms
                 }
                 if (c == ' ' || c == '\t' || c == '\r')
                     continue;
-                if (c == '#' && (text[k - 1] == ' ' || text[k - 1] == '\t' || previous == '\n'))
+                if (c == '#' && (previous == '\n' || text[k - 1] == ' ' || text[k - 1] == '\t'))  // k > 0 unless at a line start
                 {
                     k = lineEnd - 1;  // a comment
                     continue;
