@@ -273,6 +273,13 @@ namespace singularis::mechanisms
                 in.fail(root["auxiliary"], "'auxiliary' belongs to the equation form (a joint-form formulation has no user variables)");
         }
         file.formulation = equationForm ? readEquationForm(in, root) : readJointForm(in, root);
+        // Task sections and the CLI's name=value options name coordinates: a constant may not take
+        // a coordinate's name (a joint's, in joint form; the equation form checks its variables).
+        if (const YAML::Node constants = root["constants"])
+            for (const auto &kv : constants)
+                if (file.formulation->coordinateIndex(kv.first.Scalar()) >= 0)
+                    in.fail(kv.first, "constant '" + kv.first.Scalar() +
+                                          "' has the name of a named coordinate of this mechanism: rename it");
 
         const YAML::Node mobilityNode = equationForm ? (root["inputs"] ? root["inputs"] : root["variables"]) : root["joints"];
         file.mobilityLine = mobilityNode.Mark().line + 1;

@@ -41,6 +41,7 @@ namespace
         {"unterminated-quote.yaml", "this quoted string has no closing \"", 4, 14},
         {"unterminated-quote-tagged.yaml", "this quoted string has no closing \"", 9, 20},
         {"unterminated-quote-flow.yaml", "this quoted string has no closing '", 5, 13},
+        {"constant-joint-name.yaml", "constant 'A' has the name of a named coordinate", 5, 13},
     };
 }
 
