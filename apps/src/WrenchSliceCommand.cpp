@@ -17,7 +17,7 @@ namespace singularis::apps
 {
     namespace
     {
-        const std::vector<std::string> kPose = {"x", "y", "z", "phi", "theta", "sigma"};
+        const auto &kPose = mechanisms::kPoseCoordinateNames;
 
         int poseIndex(std::string name)
         {

@@ -210,7 +210,7 @@ namespace singularis::mechanisms
         // The pose coordinates are the planning equations' variables: a constant may not hide one.
         if (const YAML::Node constants = root["constants"])
             for (const auto &kv : constants)
-                for (const char *pose : {"x", "y", "z", "phi", "theta", "sigma"})
+                for (const std::string &pose : kPoseCoordinateNames)
                     if (kv.first.Scalar() == pose)
                         in.fail(kv.first, "constant '" + kv.first.Scalar() +
                                               "' has the name of a pose coordinate (x, y, z, phi, theta, sigma): rename it");

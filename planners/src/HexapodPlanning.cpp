@@ -17,7 +17,8 @@ namespace singularis::planners
 {
     namespace
     {
-        const std::vector<std::string> kPoseNames = {"x", "y", "z", "phi", "theta", "sigma"};
+        const std::vector<std::string> kPoseNames(mechanisms::kPoseCoordinateNames.begin(),
+                                                  mechanisms::kPoseCoordinateNames.end());
 
         /** name → value of a start, goal or seed map, names among `names`. */
         std::map<int, double> values(const mechanisms::YamlReader &in, const YAML::Node &node,

@@ -351,7 +351,6 @@ namespace singularis::state_spaces
 
     std::string WrenchFeasibleConstraint::domainViolation(const Eigen::Ref<const Eigen::VectorXd> &x) const
     {
-        static const char *const pose[] = {"x", "y", "z", "phi", "theta", "sigma"};
         const int i = firstOutsideDomain(x);
         if (i < 0)
             return {};
@@ -360,7 +359,7 @@ namespace singularis::state_spaces
         const int leg = (i - kD) % 6 + 1;  // in the blocks of six per leg from kD on
         if (i < 6)
         {
-            s << pose[i] << " = " << x[i];
+            s << mechanisms::kPoseCoordinateNames[static_cast<std::size_t>(i)] << " = " << x[i];
             range(poseRanges_[static_cast<std::size_t>(i)]);
             if (i == 3)
                 s << " (the azimuth lies in [0, pi], Sect. 6.4.1: (phi + pi, -theta) is the same rotation)";

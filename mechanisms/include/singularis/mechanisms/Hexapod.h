@@ -13,6 +13,9 @@ namespace singularis::mechanisms
     using Vector6d = Eigen::Matrix<double, 6, 1>;
     using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
+    /** The names of the pose coordinates p, (φ, θ, σ) (Sect. 6.4) in files and path states. */
+    inline const std::array<std::string, 6> kPoseCoordinateNames = {"x", "y", "z", "phi", "theta", "sigma"};
+
     /** The angle a + 2πk in (−π, π]. */
     double wrapAngle(double a);
 
