@@ -1,6 +1,7 @@
 #include <iostream>
 #include <sstream>
 
+#include <boost/algorithm/string/trim.hpp>
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
 
@@ -19,10 +20,9 @@ namespace singularis::apps
     {
         const auto &kPose = mechanisms::kPoseCoordinateNames;
 
-        int poseIndex(std::string name)
+        int poseIndex(const std::string &text)
         {
-            name.erase(0, name.find_first_not_of(" \t"));  // "x, z" names z
-            name.erase(name.find_last_not_of(" \t") + 1);
+            const std::string name = boost::algorithm::trim_copy(text);  // "x, z" names z
             const auto it = std::find(kPose.begin(), kPose.end(), name);
             return it == kPose.end() ? -1 : static_cast<int>(it - kPose.begin());
         }

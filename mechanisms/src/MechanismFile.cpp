@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include <boost/algorithm/string/trim.hpp>
+
 #include "singularis/mechanisms/EquationFormulation.h"
 #include "singularis/mechanisms/InputError.h"
 #include "singularis/mechanisms/JointFormulation.h"
@@ -336,9 +338,7 @@ namespace singularis::mechanisms
             const auto eq = item.find('=');
             if (eq == std::string::npos || eq == 0)
                 throw std::invalid_argument("expected name=value, got '" + item + "'");
-            std::string name = item.substr(0, eq);  // spaces around the name are not part of it
-            name.erase(0, name.find_first_not_of(" \t"));
-            name.erase(name.find_last_not_of(" \t") + 1);
+            const std::string name = boost::algorithm::trim_copy(item.substr(0, eq));  // spaces around it are not part of it
             if (name.empty())
                 throw std::invalid_argument("expected name=value, got '" + item + "'");
             if (values.count(name))
