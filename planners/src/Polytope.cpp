@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <iterator>
+#include <limits>
 #include <stdexcept>
 
 namespace singularis::planners
@@ -24,12 +25,29 @@ namespace singularis::planners
             return count;
         }
 
-        /** A vertex's faces other than the new one, up to kMaxDimension − 1 of them, packed into one
-            128-bit key (a GCC and Clang extension), kFaceBits per face id (the ids stay below
-            2^kFaceBits, checked by cut()). */
-        using Key = unsigned __int128;
-        constexpr int kFaceBits = 18;
-        static_assert((Polytope::kMaxDimension - 1) * kFaceBits <= 128, "n - 1 faces fit in a key");
+        /** The sorted lists a and b, each without its entry at skipA / skipB, are equal (both have
+            count entries then). */
+        bool sameFacesBut(const int *a, int skipA, const int *b, int skipB, int count)
+        {
+            for (int i = 0, j = 0, k = 0; k < count; ++i, ++j, ++k)
+            {
+                i += i == skipA;
+                j += j == skipB;
+                if (a[i] != b[j])
+                    return false;
+            }
+            return true;
+        }
+
+        /** A face id's term in the keys of face sets (splitmix64's finaliser: sums of such terms
+            collide for different sets with probability about 2^−64). */
+        std::uint64_t faceHash(int face)
+        {
+            auto z = static_cast<std::uint64_t>(face) + 0x9e3779b97f4a7c15ULL;
+            z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+            z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+            return z ^ (z >> 31);
+        }
 
         /** Beyond this many faces a (degenerate) vertex is compared with every other one instead of
             hashing its C(faces − 1, n − 2) subsets. */
@@ -37,10 +55,32 @@ namespace singularis::planners
 
         /** Up to this many vertices on the new face every pair is tested directly. */
         constexpr int kAllPairs = 16;
+
+        /** a·v − β for the `count` points v of dimension N (N + N % 2 doubles apart), in a loop the
+            compiler unrolls (Eigen's dynamic-size dot product costs more in set-up than in
+            arithmetic at these sizes); true when one exceeds the tolerance. */
+        template <int N>
+        bool signedDistances(const double *a, double beta, double tolerance, const double *points, std::size_t count,
+                             double *distance)
+        {
+            constexpr int stride = N + (N & 1);
+            double normal[N];  // in registers: the stores to `distance` might alias `a`
+            std::copy(a, a + N, normal);
+            bool anyOut = false;
+            for (std::size_t i = 0; i < count; ++i, points += stride)
+            {
+                double dot = 0.0;
+                for (int k = 0; k < N; ++k)
+                    dot += normal[k] * points[k];
+                distance[i] = dot - beta;
+                anyOut = anyOut || distance[i] > tolerance;
+            }
+            return anyOut;
+        }
     }
 
     Polytope::Polytope(int dimension, double halfSide)
-      : dimension_(dimension), stride_(dimension + (dimension & 1)), halfSide_(halfSide)
+      : dimension_(dimension), stride_(dimension + (dimension & 1)), halfSide_(halfSide), faceWidth_(dimension), neighbourWidth_(dimension)
     {
         if (dimension < 1 || dimension > kMaxDimension)
             throw std::invalid_argument("chart domains need a manifold dimension between 1 and " +
@@ -49,15 +89,17 @@ namespace singularis::planners
         // Room for the first cuts without reallocation: a chart has about 2n neighbours.
         const std::size_t room = 2 * static_cast<std::size_t>(count);
         points_.reserve(room * stride());
-        faces_.reserve(room * static_cast<std::size_t>(dimension + 1));
-        faceBegin_.reserve(room + 1);
+        faces_.reserve(room * static_cast<std::size_t>(dimension));
+        faceCount_.reserve(room);
+        neighbours_.reserve(room * static_cast<std::size_t>(dimension));
+        neighbourCount_.reserve(room);
         blocked_.reserve(room);
-        edges_.reserve(2 * static_cast<std::size_t>(count * dimension / 2));
         normals_.reserve((2 * static_cast<std::size_t>(dimension) + 2) * stride());
         offsets_.reserve(2 * static_cast<std::size_t>(dimension) + 2);
         points_.assign(static_cast<std::size_t>(count) * stride(), 0.0);
         blocked_.assign(static_cast<std::size_t>(count), 0);
-        faceBegin_.push_back(0);
+        faceCount_.assign(static_cast<std::size_t>(count), dimension);
+        neighbourCount_.assign(static_cast<std::size_t>(count), dimension);
         for (int mask = 0; mask < count; ++mask)
         {
             double *point = points_.data() + static_cast<std::size_t>(mask) * stride();
@@ -66,12 +108,22 @@ namespace singularis::planners
                 const bool upper = (mask >> i) & 1;
                 point[i] = upper ? halfSide : -halfSide;
                 faces_.push_back(2 * i + (upper ? 0 : 1));
+                neighbours_.push_back(mask ^ (1 << i));
             }
-            faceBegin_.push_back(static_cast<int>(faces_.size()));
-            for (int i = 0; i < dimension; ++i)
-                if (!((mask >> i) & 1))
-                    edges_.emplace_back(mask, mask | (1 << i));
         }
+    }
+
+    std::vector<std::pair<int, int>> Polytope::edges() const
+    {
+        std::vector<std::pair<int, int>> found;
+        for (std::size_t i = 0; i < vertexCount(); ++i)
+        {
+            const int *list = neighbours_.data() + i * static_cast<std::size_t>(neighbourWidth_);
+            for (int k = 0; k < neighbourCount_[i]; ++k)
+                if (list[k] > static_cast<int>(i))
+                    found.emplace_back(static_cast<int>(i), list[k]);
+        }
+        return found;
     }
 
     bool Polytope::cut(const Eigen::Ref<const Eigen::VectorXd> &a, double beta)
@@ -83,148 +135,214 @@ namespace singularis::planners
     bool Polytope::cut(const Eigen::Ref<const Eigen::VectorXd> &a, double beta, Workspace &ws)
     {
         const double tolerance = 1e-10 * std::max(1.0, a.norm() * halfSide_);
-        const std::size_t count = vertexCount(), step = stride();
+        const std::size_t count = vertexCount();
+        const int n = dimension_;
         ws.distance.resize(count);
         bool anyOut = false;
-        for (std::size_t i = 0; i < count; ++i)
+        switch (n)
         {
-            ws.distance[i] = a.dot(vertex(i)) - beta;
-            anyOut = anyOut || ws.distance[i] > tolerance;
+            case 1: anyOut = signedDistances<1>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
+            case 2: anyOut = signedDistances<2>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
+            case 3: anyOut = signedDistances<3>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
+            case 4: anyOut = signedDistances<4>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
+            case 5: anyOut = signedDistances<5>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
+            case 6: anyOut = signedDistances<6>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
+            case 7: anyOut = signedDistances<7>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
+            default: anyOut = signedDistances<8>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
         }
         if (!anyOut)
             return false;  // redundant: most cuts of a well-covered chart are
 
+        if (offsets_.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max() - 2 * kMaxDimension))
+            throw std::length_error("a chart domain cannot take more than 2^31 cuts");
         const int face = 2 * dimension_ + static_cast<int>(offsets_.size());
-        if (face >= (1 << kFaceBits))
-            throw std::length_error("a chart domain cannot take more than 2^18 cuts");
-        normals_.resize(normals_.size() + step, 0.0);
-        Eigen::Map<Eigen::VectorXd>(normals_.data() + normals_.size() - step, dimension_) = a;
+        normals_.resize(normals_.size() + stride(), 0.0);
+        Eigen::Map<Eigen::VectorXd>(normals_.data() + normals_.size() - stride(), dimension_) = a;
         offsets_.push_back(beta);
         const std::vector<double> &d = ws.distance;
 
-        // Sides (−1 inside, 0 on the hyperplane, 1 outside) and the new numbers of the kept
-        // vertices, in their order (-1: dropped).
-        // Old vertices on the hyperplane join the new face: their lists grow by one, in place
-        // unless one would grow into the list of the next vertex before enough lists were dropped.
+        // Sides: −1 inside, 0 on the hyperplane (such a vertex joins the new face), 1 outside.
         ws.side.resize(count);
-        ws.index.resize(count);
+        ws.outside.clear();
         ws.onPlane.clear();
-        int kept = 0;
-        bool inPlace = true;
-        std::ptrdiff_t growth = 0;
         for (std::size_t i = 0; i < count; ++i)
         {
             const signed char side = d[i] > tolerance ? 1 : (d[i] < -tolerance ? -1 : 0);
             ws.side[i] = side;
-            ws.index[i] = side > 0 ? -1 : kept++;
             if (side > 0)
-                growth -= faceBegin_[i + 1] - faceBegin_[i];
+                ws.outside.push_back(static_cast<int>(i));
             else if (side == 0)
+                ws.onPlane.push_back(static_cast<int>(i));
+        }
+
+        // A new vertex on every edge from a vertex cut off to one inside, with the faces the
+        // edge's ends share (n − 1 unless degenerate) and the new one. It takes the place of the
+        // vertex cut off among the inside one's neighbours, first as ~k (the k-th new vertex),
+        // as its own place is not known yet. A vertex on the hyperplane only loses its edge.
+        // At most one per edge of a vertex cut off, each with at most faceWidth_ faces.
+        std::size_t bound = 0;
+        for (const int u : ws.outside)
+            bound += static_cast<std::size_t>(neighbourCount_[static_cast<std::size_t>(u)]);
+        const std::size_t faceRow = static_cast<std::size_t>(faceWidth_) + 1;
+        if (ws.createdPoints.size() < bound * stride())
+            ws.createdPoints.resize(bound * stride());
+        if (ws.createdFaces.size() < bound * faceRow)
+            ws.createdFaces.resize(bound * faceRow);
+        ws.createdFaceCount.clear();
+        ws.createdNeighbour.clear();
+        int widest = faceWidth_;
+        for (const int u : ws.outside)
+        {
+            const auto uu = static_cast<std::size_t>(u);
+            for (int k = 0; k < neighbourCount_[uu]; ++k)
             {
-                ws.onPlane.push_back(ws.index[i]);
-                inPlace = inPlace && growth < 0;
-                ++growth;
+                const int w = neighbours_[uu * static_cast<std::size_t>(neighbourWidth_) + static_cast<std::size_t>(k)];
+                const auto ww = static_cast<std::size_t>(w);
+                if (ws.side[ww] > 0)
+                    continue;
+                if (ws.side[ww] == 0)
+                {
+                    removeNeighbour(ww, u);
+                    continue;
+                }
+                const std::size_t at = ws.createdNeighbour.size();
+                const double t = d[ww] / (d[ww] - d[uu]), *const in = points_.data() + ww * stride(),
+                             *const out = points_.data() + uu * stride();
+                double *const created = ws.createdPoints.data() + at * stride();
+                for (int i = 0; i < n; ++i)
+                    created[i] = in[i] + t * (out[i] - in[i]);
+                int *const faces = ws.createdFaces.data() + at * faceRow;
+                int *const end = std::set_intersection(facesBegin(ww), facesEnd(ww), facesBegin(uu), facesEnd(uu), faces);
+                *end = face;  // face ids grow: the list stays sorted
+                const auto faceCount = static_cast<int>(end - faces) + 1;
+                ws.createdFaceCount.push_back(faceCount);
+                widest = std::max(widest, faceCount);
+                replaceNeighbour(ww, u, ~static_cast<int>(at));
+                ws.createdNeighbour.push_back(w);
             }
         }
 
-        // One pass over the edges: a kept one is renumbered in place; one that crosses the
-        // hyperplane gives a new vertex, with (in onFace) the new number of its kept end.
-        ws.createdPoints.clear();
-        ws.createdFaces.clear();
-        ws.createdFaceEnd.clear();
+        // The new vertices take the places of those cut off, and then places at the end.
+        if (widest > faceWidth_)
+            widen(widest, neighbourWidth_);
+        const std::size_t created = ws.createdNeighbour.size(), holes = ws.outside.size();
+        if (created > holes)
+            resizeVertices(count + created - holes);
         ws.onFace.clear();
-        std::size_t keptEdges = 0;
-        for (std::size_t e = 0; e < edges_.size(); ++e)
-        {
-            const auto [u, w] = edges_[e];
-            const int su = ws.side[static_cast<std::size_t>(u)], sw = ws.side[static_cast<std::size_t>(w)];
-            if (su <= 0 && sw <= 0)
-            {
-                edges_[keptEdges++] = {ws.index[static_cast<std::size_t>(u)], ws.index[static_cast<std::size_t>(w)]};
-                continue;
-            }
-            if (su * sw != -1)
-                continue;
-            const int in = su < 0 ? u : w, out = su < 0 ? w : u;
-            ws.createdPoints.resize(ws.createdPoints.size() + step, 0.0);
-            Eigen::Map<Eigen::VectorXd>(ws.createdPoints.data() + ws.createdPoints.size() - step, dimension_) =
-                vertex(in) + (d[in] / (d[in] - d[out])) * (vertex(out) - vertex(in));
-            // The faces the edge's ends share (n − 1 unless degenerate), and the new one.
-            std::set_intersection(facesBegin(in), facesEnd(in), facesBegin(out), facesEnd(out),
-                                  std::back_inserter(ws.createdFaces));
-            ws.createdFaces.push_back(face);  // face ids grow: the list stays sorted
-            ws.createdFaceEnd.push_back(static_cast<int>(ws.createdFaces.size()));
-            ws.onFace.push_back(ws.index[static_cast<std::size_t>(in)]);
-        }
-        edges_.resize(keptEdges);
-        const std::size_t oldEdges = keptEdges;
-
-        // Drop the vertices outside, moving the kept ones down; the created ones follow.
-        const int *source = faces_.data();
-        if (!inPlace)
-        {
-            ws.faces.assign(faces_.begin(), faces_.end());
-            faces_.resize(faces_.size() + ws.onPlane.size());
-            source = ws.faces.data();
-        }
-        // Runs of kept vertices move with one copy each; a run ends after a vertex on the
-        // hyperplane, whose list gains the new face. faceBegin_ is rewritten behind its reads.
-        int write = 0, begin = faceBegin_[0];
-        for (std::size_t i = 0; i < count;)
-        {
-            if (ws.side[i] > 0)
-            {
-                begin = faceBegin_[++i];
-                continue;
-            }
-            std::size_t j = i;
-            bool onPlane = false;
-            while (j < count && ws.side[j] <= 0 && !onPlane)
-                onPlane = ws.side[j++] == 0;
-            const auto moved = static_cast<std::size_t>(ws.index[i]);  // the run's new place
-            if (moved != i)
-            {
-                std::copy(points_.data() + i * step, points_.data() + j * step, points_.data() + moved * step);
-                std::copy(blocked_.begin() + static_cast<std::ptrdiff_t>(i), blocked_.begin() + static_cast<std::ptrdiff_t>(j),
-                          blocked_.begin() + static_cast<std::ptrdiff_t>(moved));
-            }
-            const int end = faceBegin_[j];
-            if (write != begin || !inPlace)
-                std::copy(source + begin, source + end, faces_.data() + write);  // forward: write < begin
-            const int shift = write - begin;
-            for (std::size_t k = i; k < j; ++k)
-                faceBegin_[moved + (k - i) + 1] = faceBegin_[k + 1] + shift;
-            write = end + shift;
-            if (onPlane)
-                faces_[static_cast<std::size_t>(write++)] = face;
-            faceBegin_[moved + (j - i)] = write;
-            begin = end;
-            i = j;
-        }
-        const std::size_t created = ws.onFace.size(), keptCount = static_cast<std::size_t>(kept);
-        points_.resize(keptCount * step);
-        points_.insert(points_.end(), ws.createdPoints.begin(), ws.createdPoints.end());
-        blocked_.resize(keptCount);
-        blocked_.resize(keptCount + created, 0);
         for (std::size_t k = 0; k < created; ++k)
         {
-            edges_.emplace_back(ws.onFace[k], static_cast<int>(keptCount + k));
-            ws.onFace[k] = static_cast<int>(keptCount + k);
+            const std::size_t at = k < holes ? static_cast<std::size_t>(ws.outside[k]) : count + (k - holes);
+            std::copy(ws.createdPoints.data() + k * stride(), ws.createdPoints.data() + (k + 1) * stride(), points_.data() + at * stride());
+            const int *const faces = ws.createdFaces.data() + k * faceRow;
+            std::copy(faces, faces + ws.createdFaceCount[k], faces_.data() + at * static_cast<std::size_t>(faceWidth_));
+            faceCount_[at] = ws.createdFaceCount[k];
+            const int w = ws.createdNeighbour[k];
+            neighbours_[at * static_cast<std::size_t>(neighbourWidth_)] = w;
+            neighbourCount_[at] = 1;
+            blocked_[at] = 0;
+            replaceNeighbour(static_cast<std::size_t>(w), ~static_cast<int>(k), static_cast<int>(at));
+            if (k < holes)
+                ws.side[at] = -1;  // no longer a place to fill
+            ws.onFace.push_back(static_cast<int>(at));
         }
-        faces_.resize(static_cast<std::size_t>(write));
-        faces_.insert(faces_.end(), ws.createdFaces.begin(), ws.createdFaces.end());
-        faceBegin_.resize(keptCount + 1);
-        for (const int createdEnd : ws.createdFaceEnd)
-            faceBegin_.push_back(write + createdEnd);
-        ws.onFace.insert(ws.onFace.end(), ws.onPlane.begin(), ws.onPlane.end());
+        for (const int w : ws.onPlane)
+        {
+            addFace(static_cast<std::size_t>(w), face);
+            ws.onFace.push_back(w);
+        }
 
         // Vertices on the new face are joined when they share n − 1 faces (an edge of the face);
         // two old ones keep the edge they may already have.
-        joinOnFace(created, oldEdges, ws);
+        joinOnFace(created, ws);
+
+        // Places still free (more vertices were cut off than created) are filled by the last
+        // vertices, in order, and the arrays shrink.
+        if (created < holes)
+        {
+            const std::size_t live = count - (holes - created);
+            std::size_t filler = live;
+            for (std::size_t k = created; k < holes; ++k)
+            {
+                const auto hole = static_cast<std::size_t>(ws.outside[k]);
+                if (hole >= live)
+                    break;
+                while (ws.side[filler] > 0)
+                    ++filler;
+                moveVertex(filler++, hole);
+            }
+            resizeVertices(live);
+        }
         return true;
     }
 
-    void Polytope::joinOnFace(std::size_t created, std::size_t oldEdges, Workspace &ws)
+    void Polytope::resizeVertices(std::size_t count)
+    {
+        points_.resize(count * stride(), 0.0);
+        faces_.resize(count * static_cast<std::size_t>(faceWidth_));
+        faceCount_.resize(count);
+        neighbours_.resize(count * static_cast<std::size_t>(neighbourWidth_));
+        neighbourCount_.resize(count);
+        blocked_.resize(count);
+    }
+
+    void Polytope::addFace(std::size_t i, int face)
+    {
+        if (faceCount_[i] == faceWidth_)
+            widen(faceWidth_ + 1, neighbourWidth_);
+        faces_[i * static_cast<std::size_t>(faceWidth_) + static_cast<std::size_t>(faceCount_[i]++)] = face;
+    }
+
+    void Polytope::addNeighbour(std::size_t i, int neighbour)
+    {
+        if (neighbourCount_[i] == neighbourWidth_)
+            widen(faceWidth_, 2 * neighbourWidth_);
+        neighbours_[i * static_cast<std::size_t>(neighbourWidth_) + static_cast<std::size_t>(neighbourCount_[i]++)] = neighbour;
+    }
+
+    void Polytope::replaceNeighbour(std::size_t i, int from, int to)
+    {
+        *std::find(neighboursBegin(i), neighboursEnd(i), from) = to;
+    }
+
+    void Polytope::removeNeighbour(std::size_t i, int neighbour)
+    {
+        int *const end = neighboursEnd(i);
+        std::copy(std::find(neighboursBegin(i), end, neighbour) + 1, end, std::find(neighboursBegin(i), end, neighbour));
+        --neighbourCount_[i];
+    }
+
+    void Polytope::widen(int faceWidth, int neighbourWidth)
+    {
+        const std::size_t count = vertexCount();
+        const auto relayout = [count](std::vector<int> &rows, int width, int newWidth) {
+            if (newWidth == width)
+                return;
+            std::vector<int> wider(count * static_cast<std::size_t>(newWidth));
+            for (std::size_t i = 0; i < count; ++i)
+                std::copy(rows.begin() + static_cast<std::ptrdiff_t>(i * static_cast<std::size_t>(width)),
+                          rows.begin() + static_cast<std::ptrdiff_t>((i + 1) * static_cast<std::size_t>(width)),
+                          wider.begin() + static_cast<std::ptrdiff_t>(i * static_cast<std::size_t>(newWidth)));
+            rows.swap(wider);
+        };
+        relayout(faces_, faceWidth_, faceWidth);
+        relayout(neighbours_, neighbourWidth_, neighbourWidth);
+        faceWidth_ = faceWidth;
+        neighbourWidth_ = neighbourWidth;
+    }
+
+    void Polytope::moveVertex(std::size_t from, std::size_t to)
+    {
+        std::copy(points_.data() + from * stride(), points_.data() + (from + 1) * stride(), points_.data() + to * stride());
+        std::copy(facesBegin(from), facesBegin(from) + faceWidth_, faces_.data() + to * static_cast<std::size_t>(faceWidth_));
+        faceCount_[to] = faceCount_[from];
+        std::copy(neighboursBegin(from), neighboursEnd(from), neighboursBegin(to));
+        neighbourCount_[to] = neighbourCount_[from];
+        blocked_[to] = blocked_[from];
+        for (const int *k = neighboursBegin(to); k != neighboursEnd(to); ++k)
+            replaceNeighbour(static_cast<std::size_t>(*k), static_cast<int>(from), static_cast<int>(to));
+    }
+
+    void Polytope::joinOnFace(std::size_t created, Workspace &ws)
     {
         const int n = dimension_;
         const auto m = static_cast<int>(ws.onFace.size());
@@ -241,80 +359,73 @@ namespace singularis::planners
         }
         else
         {
-            // A key is the sorted list of n − 2 faces, packed: equal keys are equal lists, so a
-            // match needs no check. Keys are grouped in an open-addressing table (linear probing,
-            // no deletion: all entries of one key lie in the run that starts at its home slot). Its
-            // first `slots` entries are in use; those of earlier calls (another stamp) are empty.
+            // A key is a 64-bit hash of a set of n − 2 faces: the sum of its faces' hashes, so that
+            // a simple vertex's n − 1 keys (each leaving one of its other faces out) are its total
+            // minus one term. Equal sets give equal keys; equal keys of two simple vertices are
+            // compared as sets (the entry's `pos` keeps the face left out in its low 4 bits), and
+            // with a degenerate vertex every pair is checked below for n − 1 common faces, so a
+            // collision costs a comparison, never an edge. Keys are grouped
+            // in an open-addressing table (linear probing, no deletion: all entries of one key lie
+            // in the run that starts at its home slot). Its first `slots` entries are in use;
+            // those of earlier calls (another stamp) are empty.
             const std::size_t estimate = static_cast<std::size_t>(m) * static_cast<std::size_t>(n);
             std::size_t slots = 64;
             while (slots < 2 * estimate)
                 slots *= 2;
             const auto restamp = [&ws](std::size_t size) {
                 if (ws.table.size() < size)
-                    ws.table.resize(size, {0, 0, -1, 0});
+                    ws.table.resize(size, {0, -1, 0});
                 if (++ws.stamp == 0)  // wrapped: no stale entry may carry the new stamp
                 {
-                    std::fill(ws.table.begin(), ws.table.end(), Workspace::Slot{0, 0, -1, 0});
+                    std::fill(ws.table.begin(), ws.table.end(), Workspace::Slot{0, -1, 0});
                     ws.stamp = 1;
                 }
             };
             restamp(slots);
             std::size_t used = 0;
-            checked = true;
             const int pick = n - 2;
-            const auto home = [](const Workspace::Slot &key, std::size_t mask) {
-                std::uint64_t z = key.low ^ (key.high * 0x9e3779b97f4a7c15ULL);
-                z = (z ^ (z >> 29)) * 0xbf58476d1ce4e5b9ULL;
-                return static_cast<std::size_t>(z ^ (z >> 32)) & mask;
-            };
+            constexpr int kSubset = 15;  // the low bits of a degenerate vertex's entries
             const auto place = [&](std::size_t mask, const Workspace::Slot &key) {
-                std::size_t at = home(key, mask);
+                std::size_t at = static_cast<std::size_t>(key.key >> 32) & mask;
+                const int pos = key.pos >> 4, skip = key.pos & 15;
                 for (; ws.table[at].stamp == ws.stamp; at = (at + 1) & mask)
                 {
                     const Workspace::Slot &entry = ws.table[at];
-                    if (entry.low == key.low && entry.high == key.high && entry.pos != key.pos)
-                        ws.pairs.push_back({std::min(key.pos, entry.pos), std::max(key.pos, entry.pos)});
+                    const int other = entry.pos >> 4, otherSkip = entry.pos & 15;
+                    if (entry.key != key.key || other == pos)
+                        continue;
+                    if (skip != kSubset && otherSkip != kSubset &&
+                        !sameFacesBut(facesBegin(static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)])), skip,
+                                      facesBegin(static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(other)])), otherSkip, pick))
+                        continue;
+                    ws.pairs.push_back({std::min(pos, other), std::max(pos, other)});
                 }
                 ws.table[at] = key;
                 ws.table[at].stamp = ws.stamp;
             };
-            const auto insert = [&](const Workspace::Slot &key) {
-                if (2 * (used + 1) > slots)
+            const auto rehash = [&]() {
+                // Into a table twice the size (degenerate vertices with many faces).
+                ws.rehashed.clear();
+                for (std::size_t k = 0; k < slots; ++k)
+                    if (ws.table[k].stamp == ws.stamp)
+                        ws.rehashed.push_back(ws.table[k]);
+                slots *= 2;
+                restamp(slots);
+                for (Workspace::Slot entry : ws.rehashed)
                 {
-                    // Rehash into a table twice the size (degenerate vertices with many faces).
-                    ws.rehashed.clear();
-                    for (std::size_t k = 0; k < slots; ++k)
-                        if (ws.table[k].stamp == ws.stamp)
-                            ws.rehashed.push_back(ws.table[k]);
-                    slots *= 2;
-                    restamp(slots);
-                    for (Workspace::Slot entry : ws.rehashed)
-                    {
-                        std::size_t at = home(entry, slots - 1);
-                        while (ws.table[at].stamp == ws.stamp)
-                            at = (at + 1) & (slots - 1);
-                        entry.stamp = ws.stamp;
-                        ws.table[at] = entry;
-                    }
+                    std::size_t at = static_cast<std::size_t>(entry.key >> 32) & (slots - 1);
+                    while (ws.table[at].stamp == ws.stamp)
+                        at = (at + 1) & (slots - 1);
+                    entry.stamp = ws.stamp;
+                    ws.table[at] = entry;
                 }
-                place(slots - 1, key);
-                ++used;
-            };
-            // A list of faces, packed: kFaceBits each, the first lowest.
-            const auto packed = [](const int *faces, int count) {
-                Key key = 0;
-                for (int k = count - 1; k >= 0; --k)
-                    key = (key << kFaceBits) | static_cast<Key>(faces[k]);
-                return key;
-            };
-            const auto slot = [](Key key, int pos) {
-                return Workspace::Slot{static_cast<std::uint64_t>(key), static_cast<std::uint64_t>(key >> 64), pos, 0};
             };
             // Each pair is found when its second vertex is inserted: the pairs come sorted by
-            // their second position, and a stable counting sort by the first sorts them (unless
-            // a degenerate vertex added all its pairs at once).
-            bool sortedBySecond = true;
+            // their second position, and only a degenerate vertex can find a pair twice (or add
+            // all its pairs at once).
+            bool degenerate = false;
             ws.chosen.resize(static_cast<std::size_t>(pick));  // n ≥ 3 here
+            std::uint64_t hashes[kMaxHashedFaces];
             for (int pos = 0; pos < m; ++pos)
             {
                 const auto vertex = static_cast<std::size_t>(ws.onFace[static_cast<std::size_t>(pos)]);
@@ -322,8 +433,7 @@ namespace singularis::planners
                 const int others = static_cast<int>(facesEnd(vertex) - faces) - 1;  // the last face is the new one
                 if (others > kMaxHashedFaces)
                 {
-                    sortedBySecond = false;
-                    checked = false;
+                    degenerate = true;
                     for (int q = 0; q < m; ++q)
                         if (q != pos)
                             ws.pairs.emplace_back(std::min(pos, q), std::max(pos, q));
@@ -331,24 +441,30 @@ namespace singularis::planners
                 }
                 if (others < pick)
                     continue;
+                if (2 * (used + static_cast<std::size_t>(others)) > slots && others == pick + 1)
+                    rehash();
+                std::uint64_t total = 0;
+                for (int k = 0; k < others; ++k)
+                    total += hashes[k] = faceHash(faces[k]);
                 if (others == pick + 1)  // a simple vertex: leave each of its other faces out
                 {
-                    const Key all = packed(faces, others);
                     for (int k = 0; k < others; ++k)
-                    {
-                        const Key below = all & ((Key(1) << (kFaceBits * k)) - 1);
-                        insert(slot(below | ((all >> (kFaceBits * (k + 1))) << (kFaceBits * k)), pos));
-                    }
+                        place(slots - 1, Workspace::Slot{total - hashes[k], pos << 4 | k, 0});
+                    used += static_cast<std::size_t>(others);
                     continue;
                 }
+                degenerate = true;
                 for (int k = 0; k < pick; ++k)
                     ws.chosen[static_cast<std::size_t>(k)] = k;
                 while (true)  // a degenerate vertex: the subsets of `pick` of its other faces, in lexicographic order
                 {
-                    Key key = 0;
-                    for (int k = pick - 1; k >= 0; --k)
-                        key = (key << kFaceBits) | static_cast<Key>(faces[ws.chosen[static_cast<std::size_t>(k)]]);
-                    insert(slot(key, pos));
+                    std::uint64_t key = 0;
+                    for (int k = 0; k < pick; ++k)
+                        key += hashes[ws.chosen[static_cast<std::size_t>(k)]];
+                    if (2 * (used + 1) > slots)
+                        rehash();
+                    place(slots - 1, Workspace::Slot{key, pos << 4 | kSubset, 0});
+                    ++used;
                     int k = pick - 1;
                     while (k >= 0 && ws.chosen[static_cast<std::size_t>(k)] == others - pick + k)
                         --k;
@@ -359,56 +475,27 @@ namespace singularis::planners
                         ws.chosen[static_cast<std::size_t>(l)] = ws.chosen[static_cast<std::size_t>(l - 1)] + 1;
                 }
             }
-            if (sortedBySecond)
+            checked = !degenerate;
+            if (degenerate)
             {
-                ws.bucket.assign(static_cast<std::size_t>(m) + 1, 0);
-                for (const auto &pair : ws.pairs)
-                    ++ws.bucket[static_cast<std::size_t>(pair.first) + 1];
-                for (int i = 0; i < m; ++i)
-                    ws.bucket[static_cast<std::size_t>(i) + 1] += ws.bucket[static_cast<std::size_t>(i)];
-                ws.sortedPairs.resize(ws.pairs.size());
-                for (const auto &pair : ws.pairs)
-                    ws.sortedPairs[static_cast<std::size_t>(ws.bucket[static_cast<std::size_t>(pair.first)]++)] = pair;
-                ws.pairs.swap(ws.sortedPairs);
-            }
-            else
                 std::sort(ws.pairs.begin(), ws.pairs.end());
-            ws.pairs.erase(std::unique(ws.pairs.begin(), ws.pairs.end()), ws.pairs.end());
-        }
-
-        // The old edges between old vertices on the face (rarely two or more lie on it), to keep
-        // an edge from being doubled.
-        ws.faceEdges.clear();
-        if (ws.onFace.size() >= created + 2)
-        {
-            ws.oldOnFace.assign(vertexCount(), 0);
-            for (std::size_t i = created; i < ws.onFace.size(); ++i)
-                ws.oldOnFace[static_cast<std::size_t>(ws.onFace[i])] = 1;
-            for (std::size_t e = 0; e < oldEdges; ++e)
-            {
-                const auto [u, w] = edges_[e];
-                if (ws.oldOnFace[static_cast<std::size_t>(u)] && ws.oldOnFace[static_cast<std::size_t>(w)])
-                    ws.faceEdges.emplace_back(std::min(u, w), std::max(u, w));
+                ws.pairs.erase(std::unique(ws.pairs.begin(), ws.pairs.end()), ws.pairs.end());
             }
-            std::sort(ws.faceEdges.begin(), ws.faceEdges.end());
         }
 
-        // In the order of the pairs (i < j), as a double loop over onFace would add them; written
-        // in place after one resize, as emplace_back in this loop was not inlined.
-        std::size_t edgeCount = edges_.size();
-        edges_.resize(edgeCount + ws.pairs.size());
+        // Pairs with n − 1 common faces are joined. Two old vertices (rarely two or more lie on
+        // the hyperplane) keep the edge they may have.
         for (const auto &[i, j] : ws.pairs)
         {
             const int u = ws.onFace[static_cast<std::size_t>(i)], w = ws.onFace[static_cast<std::size_t>(j)];
             const auto uu = static_cast<std::size_t>(u), ww = static_cast<std::size_t>(w);
             if (!checked && commonFaces(facesBegin(uu), facesEnd(uu), facesBegin(ww), facesEnd(ww)) < n - 1)
                 continue;
-            const bool known = static_cast<std::size_t>(i) >= created &&
-                               std::binary_search(ws.faceEdges.begin(), ws.faceEdges.end(), std::make_pair(std::min(u, w), std::max(u, w)));
-            edges_[edgeCount] = {u, w};
-            edgeCount += !known;
+            if (static_cast<std::size_t>(i) >= created && std::find(neighboursBegin(uu), neighboursEnd(uu), w) != neighboursEnd(uu))
+                continue;
+            addNeighbour(uu, w);
+            addNeighbour(ww, u);
         }
-        edges_.resize(edgeCount);
     }
 
     bool Polytope::contains(const Eigen::Ref<const Eigen::VectorXd> &s, double tolerance) const

@@ -264,23 +264,26 @@ TEST(Polytope, CutsThroughVerticesKeepThemWithTheirExtraFaceAndTheirBlock)
     // then crosses the diagonal edge between them. The blocked (−1, 1) is renumbered by both.
     expectCutsThroughVertices(Polytope(2, 1.0), Eigen::Vector2d(-1.0, 1.0),
                               {{Eigen::Vector2d(-1.0, -1.0), 0.0}, {Eigen::Vector2d(1.0, 0.0), 0.5}});
+    // In 6-D, x1 + ... + x6 ≤ 0 passes through the 20 vertices with three coordinates +1, more
+    // than are paired directly: their edges on the new face are found by hashing the subsets of
+    // their seven faces. x1 ≤ 0.5 then crosses edges between such vertices.
+    expectCutsThroughVertices(Polytope(6, 1.0), -Eigen::VectorXd::Ones(6),
+                              {{Eigen::VectorXd::Ones(6), 0.0}, {Eigen::VectorXd::Unit(6, 0), 0.5}});
 }
 
-TEST(Polytope, RefusesMoreCutsThanItsFaceKeysCanName)
+TEST(Polytope, TakesMoreCutsThanEighteenBitFaceIdsCouldName)
 {
-    // Face ids are packed 18 bits each into the keys that join vertices on a new face: the
-    // 2^18-th face is refused with a clear error rather than mistaken for another one.
+    // Face sets were once packed 18 bits per face id, which capped a domain at 2^18 − 2 cuts;
+    // their keys are now hashes, checked exactly. Each cut moves the upper end of [−1, 1] down
+    // by 1e-6 and must cut it off.
     Polytope p(1, 1.0);
     const Eigen::VectorXd a = Eigen::VectorXd::Ones(1);
-    int cuts = 0;
-    try
-    {
-        for (; cuts < (1 << 18); ++cuts)
-            ASSERT_TRUE(p.cut(a, 1.0 - 1e-6 * (cuts + 1)));  // each moves the upper end by 1e-6
-        FAIL() << "no error after " << cuts << " cuts";
-    }
-    catch (const std::length_error &)
-    {
-        EXPECT_EQ(cuts, (1 << 18) - 2);  // the faces 0 and 1 are the ends of [−1, 1]
-    }
+    const int cuts = (1 << 18) + 2;
+    for (int k = 0; k < cuts; ++k)
+        ASSERT_TRUE(p.cut(a, 1.0 - 1e-6 * (k + 1))) << "cut " << k;
+    ASSERT_EQ(p.vertexCount(), 2u);
+    const double upper = std::max(p.vertex(0)[0], p.vertex(1)[0]), lower = std::min(p.vertex(0)[0], p.vertex(1)[0]);
+    EXPECT_NEAR(upper, 1.0 - 1e-6 * cuts, 1e-12);
+    EXPECT_DOUBLE_EQ(lower, -1.0);
+    EXPECT_EQ(p.edges().size(), 1u);
 }
