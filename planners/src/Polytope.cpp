@@ -483,19 +483,66 @@ namespace singularis::planners
             }
         }
 
-        // Pairs with n − 1 common faces are joined. Two old vertices (rarely two or more lie on
+        // Pairs on a common edge are joined. Two old vertices (rarely two or more lie on
         // the hyperplane) keep the edge they may have.
         for (const auto &[i, j] : ws.pairs)
         {
             const int u = ws.onFace[static_cast<std::size_t>(i)], w = ws.onFace[static_cast<std::size_t>(j)];
             const auto uu = static_cast<std::size_t>(u), ww = static_cast<std::size_t>(w);
-            if (!checked && commonFaces(facesBegin(uu), facesEnd(uu), facesBegin(ww), facesEnd(ww)) < n - 1)
+            if (!checked && !onCommonEdge(uu, ww))
                 continue;
             if (static_cast<std::size_t>(i) >= created && std::find(neighboursBegin(uu), neighboursEnd(uu), w) != neighboursEnd(uu))
                 continue;
             addNeighbour(uu, w);
             addNeighbour(ww, u);
         }
+    }
+
+    bool Polytope::onCommonEdge(std::size_t u, std::size_t w) const
+    {
+        const int n = dimension_;
+        const int common = commonFaces(facesBegin(u), facesEnd(u), facesBegin(w), facesEnd(w));
+        if (common < n - 1)
+            return false;
+        if (common == n - 1 && faceCount_[u] == n && faceCount_[w] == n)
+            return true;  // n − 1 of a simple vertex's n faces, which are independent
+        // A degenerate vertex may share n − 1 or more faces with another that meet in more than a
+        // line (the diagonal of a square face cut along its plane): the rank of their normals
+        // decides, by Gaussian elimination with partial pivoting.
+        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, Eigen::Dynamic, kMaxDimension> normals(common, n);
+        int row = 0;
+        for (const int *i = facesBegin(u), *j = facesBegin(w); i != facesEnd(u) && j != facesEnd(w);)
+        {
+            if (*i < *j)
+                ++i;
+            else if (*j < *i)
+                ++j;
+            else
+            {
+                if (*i < 2 * n)
+                    normals.row(row) = (*i % 2 == 0 ? 1.0 : -1.0) * Eigen::RowVectorXd::Unit(n, *i / 2);
+                else
+                    normals.row(row) = normal(static_cast<std::size_t>(*i - 2 * n)).transpose().normalized();
+                ++row;
+                ++i;
+                ++j;
+            }
+        }
+        int rank = 0;
+        for (int c = 0; c < n && rank < common; ++c)
+        {
+            int pivot = rank;
+            for (int r = rank + 1; r < common; ++r)
+                if (std::abs(normals(r, c)) > std::abs(normals(pivot, c)))
+                    pivot = r;
+            if (std::abs(normals(pivot, c)) <= 1e-9)
+                continue;
+            normals.row(pivot).swap(normals.row(rank));
+            for (int r = rank + 1; r < common; ++r)
+                normals.row(r) -= (normals(r, c) / normals(rank, c)) * normals.row(rank);
+            ++rank;
+        }
+        return rank == n - 1;
     }
 
     bool Polytope::contains(const Eigen::Ref<const Eigen::VectorXd> &s, double tolerance) const

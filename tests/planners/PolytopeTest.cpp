@@ -235,10 +235,15 @@ namespace
             for (const auto &[u, w] : p.edges())
             {
                 EXPECT_TRUE(seen.insert({std::min(u, w), std::max(u, w)}).second) << "edge " << u << "-" << w << " twice";
-                int common = 0;
+                // The constraints tight at both ends meet in a line, not in a larger face.
+                Eigen::MatrixXd tight(0, n);
                 for (const auto &[a2, beta2] : all)
-                    common += std::abs(a2.dot(p.vertex(u)) - beta2) < 1e-9 && std::abs(a2.dot(p.vertex(w)) - beta2) < 1e-9;
-                EXPECT_GE(common, n - 1) << "edge " << u << "-" << w;
+                    if (std::abs(a2.dot(p.vertex(u)) - beta2) < 1e-9 && std::abs(a2.dot(p.vertex(w)) - beta2) < 1e-9)
+                    {
+                        tight.conservativeResize(tight.rows() + 1, n);
+                        tight.row(tight.rows() - 1) = a2.transpose();
+                    }
+                EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(tight).rank(), n - 1) << "edge " << u << "-" << w;
             }
             std::size_t blocked = 0;
             for (std::size_t i = 0; i < p.vertexCount(); ++i)
@@ -264,6 +269,11 @@ TEST(Polytope, CutsThroughVerticesKeepThemWithTheirExtraFaceAndTheirBlock)
     // then crosses the diagonal edge between them. The blocked (−1, 1) is renumbered by both.
     expectCutsThroughVertices(Polytope(2, 1.0), Eigen::Vector2d(-1.0, 1.0),
                               {{Eigen::Vector2d(-1.0, -1.0), 0.0}, {Eigen::Vector2d(1.0, 0.0), 0.5}});
+    // 2y + z ≤ 1 passes through the four vertices of the square y = 1, z = −1, which then share
+    // three faces with each other, also across the square's diagonals; those are no edges, and a
+    // second cut that crosses one must not put a vertex on it.
+    expectCutsThroughVertices(Polytope(4, 1.0), -Eigen::Vector4d::Ones(),
+                              {{Eigen::Vector4d(0.0, 2.0, 1.0, 0.0), 1.0}, {Eigen::Vector4d(1.23161, -0.366617, -0.488169, 0.265364), 0.98}});
     // In 6-D, x1 + ... + x6 ≤ 0 passes through the 20 vertices with three coordinates +1, more
     // than are paired directly: their edges on the new face are found by hashing the subsets of
     // their seven faces. x1 ≤ 0.5 then crosses edges between such vertices.

@@ -137,6 +137,8 @@ namespace singularis::planners
             neighbours' lists. */
         void moveVertex(std::size_t from, std::size_t to);
 
+        /** Vertices u and w span an edge: they share n − 1 independent faces. */
+        bool onCommonEdge(std::size_t u, std::size_t w) const;
         /** Joins the vertices of ws.onFace (the first \e created of them new) that share n − 1
             faces, except old pairs already neighbours. */
         void joinOnFace(std::size_t created, Workspace &ws);
