@@ -201,17 +201,52 @@ TEST(Polytope, TheEndsOfAOneDimensionalDomainAreOpenUntilCut)
 
 namespace
 {
-    /** Cuts p in turn, checking after each cut its vertices against brute force, its edges (two
-        ends with n − 1 common tight constraints, none twice) and that the vertex at `kept`,
-        blocked before the cuts, is the only blocked one. */
-    void expectCutsThroughVertices(Polytope p, const Eigen::VectorXd &kept,
-                                   const std::vector<std::pair<Eigen::VectorXd, double>> &cuts)
+    /** p's vertices are those of brute force on `all` (the cube's faces and the cuts), and its
+        edges join two vertices whose common tight constraints meet in a line, none twice. */
+    void expectExactly(const Polytope &p, const std::vector<std::pair<Eigen::VectorXd, double>> &all)
     {
         const int n = p.dimension();
+        const std::vector<Eigen::VectorXd> brute = bruteForceVertices(all, n);
+        EXPECT_EQ(p.vertexCount(), brute.size());
+        for (const auto &v : brute)
+        {
+            bool found = false;
+            for (std::size_t i = 0; i < p.vertexCount(); ++i)
+                found = found || (p.vertex(i) - v).norm() < 1e-9;
+            EXPECT_TRUE(found) << "missing vertex " << v.transpose();
+        }
+        std::set<std::pair<int, int>> seen;
+        for (const auto &[u, w] : p.edges())
+        {
+            EXPECT_TRUE(seen.insert({std::min(u, w), std::max(u, w)}).second) << "edge " << u << "-" << w << " twice";
+            // The constraints tight at both ends meet in a line, not in a larger face.
+            Eigen::MatrixXd tight(0, n);
+            for (const auto &[a, beta] : all)
+                if (std::abs(a.dot(p.vertex(u)) - beta) < 1e-9 && std::abs(a.dot(p.vertex(w)) - beta) < 1e-9)
+                {
+                    tight.conservativeResize(tight.rows() + 1, n);
+                    tight.row(tight.rows() - 1) = a.transpose();
+                }
+            EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(tight).rank(), n - 1) << "edge " << u << "-" << w;
+        }
+    }
+
+    /** The cube's faces, as constraints a·s ≤ 1. */
+    std::vector<std::pair<Eigen::VectorXd, double>> cubeFaces(int n)
+    {
         std::vector<std::pair<Eigen::VectorXd, double>> all;
         for (int i = 0; i < n; ++i)
             for (const double sign : {1.0, -1.0})
                 all.emplace_back(sign * Eigen::VectorXd::Unit(n, i), 1.0);
+        return all;
+    }
+
+    /** Cuts p in turn, checking after each cut its vertices and edges (expectExactly) and that
+        the vertex at `kept`, blocked before the cuts, is the only blocked one. */
+    void expectCutsThroughVertices(Polytope p, const Eigen::VectorXd &kept,
+                                   const std::vector<std::pair<Eigen::VectorXd, double>> &cuts)
+    {
+        std::vector<std::pair<Eigen::VectorXd, double>> all = cubeFaces(p.dimension());
         std::size_t corner = p.vertexCount();
         for (std::size_t i = 0; i < p.vertexCount(); ++i)
             if ((p.vertex(i) - kept).norm() < 1e-12)
@@ -222,29 +257,7 @@ namespace
         {
             EXPECT_TRUE(p.cut(a, beta));
             all.emplace_back(a, beta);
-            const std::vector<Eigen::VectorXd> brute = bruteForceVertices(all, n);
-            EXPECT_EQ(p.vertexCount(), brute.size());
-            for (const auto &v : brute)
-            {
-                bool found = false;
-                for (std::size_t i = 0; i < p.vertexCount(); ++i)
-                    found = found || (p.vertex(i) - v).norm() < 1e-9;
-                EXPECT_TRUE(found) << "missing vertex " << v.transpose();
-            }
-            std::set<std::pair<int, int>> seen;
-            for (const auto &[u, w] : p.edges())
-            {
-                EXPECT_TRUE(seen.insert({std::min(u, w), std::max(u, w)}).second) << "edge " << u << "-" << w << " twice";
-                // The constraints tight at both ends meet in a line, not in a larger face.
-                Eigen::MatrixXd tight(0, n);
-                for (const auto &[a2, beta2] : all)
-                    if (std::abs(a2.dot(p.vertex(u)) - beta2) < 1e-9 && std::abs(a2.dot(p.vertex(w)) - beta2) < 1e-9)
-                    {
-                        tight.conservativeResize(tight.rows() + 1, n);
-                        tight.row(tight.rows() - 1) = a2.transpose();
-                    }
-                EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(tight).rank(), n - 1) << "edge " << u << "-" << w;
-            }
+            expectExactly(p, all);
             std::size_t blocked = 0;
             for (std::size_t i = 0; i < p.vertexCount(); ++i)
                 if (p.blocked(i))
@@ -296,4 +309,48 @@ TEST(Polytope, TakesMoreCutsThanEighteenBitFaceIdsCouldName)
     EXPECT_NEAR(upper, 1.0 - 1e-6 * cuts, 1e-12);
     EXPECT_DOUBLE_EQ(lower, -1.0);
     EXPECT_EQ(p.edges().size(), 1u);
+}
+
+TEST(Polytope, RandomCutsThroughVerticesGiveExactlyTheVerticesOfBruteForceEnumeration)
+{
+    // Degenerate cuts as flat or symmetric atlases make them: small integer normals through a
+    // vertex (the origin kept inside, as in every chart domain), mixed with generic cuts, and
+    // vertices blocked on the way. A wrong edge shows at the next cut that crosses it.
+    for (int seed = 0; seed < 12; ++seed)
+        for (int n = 2; n <= 5; ++n)
+        {
+            std::mt19937 rng(static_cast<unsigned>(10 * seed + n));
+            std::uniform_int_distribution<int> digit(-2, 2);
+            std::normal_distribution<double> g(0.0, 1.0);
+            Polytope p(n, 1.0);
+            std::vector<std::pair<Eigen::VectorXd, double>> all = cubeFaces(n);
+            for (int k = 0, tries = 0; k < (n <= 3 ? 10 : 6) && tries < 1000; ++tries)
+            {
+                Eigen::VectorXd c(n);
+                double beta;
+                if (k % 2 == 0)
+                {
+                    for (int i = 0; i < n; ++i)
+                        c[i] = digit(rng);
+                    beta = c.dot(p.vertex(rng() % p.vertexCount()));
+                    if (c.isZero() || beta < 0.05 * c.norm())
+                        continue;
+                }
+                else
+                {
+                    for (int i = 0; i < n; ++i)
+                        c[i] = g(rng);
+                    c *= 1.4 / c.norm();
+                    beta = 0.5 * c.squaredNorm();
+                }
+                if (rng() % 4 == 0)
+                    p.block(rng() % p.vertexCount());
+                p.cut(c, beta);
+                all.emplace_back(c, beta);
+                expectExactly(p, all);
+                ++k;
+                if (::testing::Test::HasFailure())
+                    FAIL() << "seed " << seed << ", n = " << n << ", cut " << k;
+            }
+        }
 }
