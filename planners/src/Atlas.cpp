@@ -190,10 +190,8 @@ namespace singularis::planners
         const int j = static_cast<int>(charts_.size());
         charts_.emplace_back(x, std::move(basis), parameters_.radius, inDomain(x));
         index_->add(charts_.back().centre());
-        // Candidate neighbours: centres within 2r, the balls of both charts may intersect. The
-        // nearest first: they cut the most off the new chart's domain, so that it stays small and
-        // the later cuts find less to do (in 6-D, 10% fewer instructions per chart).
-        index_->search(charts_.back().centre().data(), 2.0 * parameters_.radius, near_, true);
+        // Candidate neighbours: centres within 2r, the balls of both charts may intersect.
+        index_->search(charts_.back().centre().data(), 2.0 * parameters_.radius, near_, false);
         for (int i : near_)
             if (i != j)
                 coordinate(i, j);
