@@ -350,7 +350,7 @@ namespace singularis::planners
         // two vertices with n − 1 common faces share the new face and n − 2 of their other faces,
         // so they share the key of those n − 2.
         ws.pairs.clear();
-        bool checked = false;  // every pair is known to have n − 1 common faces
+        bool checked = false;  // every pair is known to span an edge
         if (n <= 2 || m <= kAllPairs)
         {
             for (int i = 0; i < m; ++i)
@@ -363,11 +363,11 @@ namespace singularis::planners
             // a simple vertex's n − 1 keys (each leaving one of its other faces out) are its total
             // minus one term. Equal sets give equal keys; equal keys of two simple vertices are
             // compared as sets (the entry's `pos` keeps the face left out in its low 4 bits), and
-            // with a degenerate vertex every pair is checked below for n − 1 common faces, so a
-            // collision costs a comparison, never an edge. Keys are grouped
-            // in an open-addressing table (linear probing, no deletion: all entries of one key lie
-            // in the run that starts at its home slot). Its first `slots` entries are in use;
-            // those of earlier calls (another stamp) are empty.
+            // with a degenerate vertex every pair is checked below (onCommonEdge), so a collision
+            // costs a comparison, never an edge. Keys are grouped in an open-addressing table
+            // (linear probing, no deletion: all entries of one key lie in the run that starts at
+            // its home slot). Its first `slots` entries are in use; those of earlier calls
+            // (another stamp) are empty.
             const std::size_t estimate = static_cast<std::size_t>(m) * static_cast<std::size_t>(n);
             std::size_t slots = 64;
             while (slots < 2 * estimate)

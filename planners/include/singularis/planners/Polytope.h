@@ -15,8 +15,8 @@ namespace singularis::planners
         along the edges. A cut finds the vertices outside with one pass of dot products, and then
         works only where the polytope changes: a new vertex on every edge from a vertex cut off to
         one kept, taking its place in the kept vertex's neighbours; joins two vertices on the
-        hyperplane when they share n − 1 faces (found by hashing the (n − 2)-subsets of their other
-        faces). The new vertices take the places of those cut off, and the last vertices fill any
+        hyperplane when they share n − 1 independent faces (found by hashing the (n − 2)-subsets of
+        their other faces). The new vertices take the places of those cut off, and the last vertices fill any
         places left, so that the vertices stay numbered 0 to V − 1. So a cut costs
         O(V·n) for the dot products plus the size of the change, not O(V + E) passes over the whole
         polytope, which in 6-D, with a thousand vertices and a hundred changed per cut, had been
@@ -139,8 +139,8 @@ namespace singularis::planners
 
         /** Vertices u and w span an edge: they share n − 1 independent faces. */
         bool onCommonEdge(std::size_t u, std::size_t w) const;
-        /** Joins the vertices of ws.onFace (the first \e created of them new) that share n − 1
-            faces, except old pairs already neighbours. */
+        /** Joins the vertices of ws.onFace (the first \e created of them new) that span an edge,
+            except old pairs already neighbours. */
         void joinOnFace(std::size_t created, Workspace &ws);
 
         int dimension_ = 0;
