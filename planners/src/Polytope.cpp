@@ -77,6 +77,13 @@ namespace singularis::planners
             }
             return anyOut;
         }
+
+        /** signedDistances for n = 1 … kMaxDimension, at n − 1. */
+        using SignedDistances = bool (*)(const double *, double, double, const double *, std::size_t, double *);
+        constexpr SignedDistances kSignedDistances[] = {signedDistances<1>, signedDistances<2>, signedDistances<3>,
+                                                        signedDistances<4>, signedDistances<5>, signedDistances<6>,
+                                                        signedDistances<7>, signedDistances<8>};
+        static_assert(std::size(kSignedDistances) == Polytope::kMaxDimension, "one kernel per dimension");
     }
 
     Polytope::Polytope(int dimension, double halfSide)
@@ -138,18 +145,7 @@ namespace singularis::planners
         const std::size_t count = vertexCount();
         const int n = dimension_;
         ws.distance.resize(count);
-        bool anyOut = false;
-        switch (n)
-        {
-            case 1: anyOut = signedDistances<1>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-            case 2: anyOut = signedDistances<2>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-            case 3: anyOut = signedDistances<3>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-            case 4: anyOut = signedDistances<4>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-            case 5: anyOut = signedDistances<5>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-            case 6: anyOut = signedDistances<6>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-            case 7: anyOut = signedDistances<7>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-            default: anyOut = signedDistances<8>(a.data(), beta, tolerance, points_.data(), count, ws.distance.data()); break;
-        }
+        const bool anyOut = kSignedDistances[n - 1](a.data(), beta, tolerance, points_.data(), count, ws.distance.data());
         if (!anyOut)
             return false;  // redundant: most cuts of a well-covered chart are
 
@@ -420,9 +416,7 @@ namespace singularis::planners
                     ws.table[at] = entry;
                 }
             };
-            // Each pair is found when its second vertex is inserted: the pairs come sorted by
-            // their second position, and only a degenerate vertex can find a pair twice (or add
-            // all its pairs at once).
+            // Only a degenerate vertex can find a pair twice: then the pairs are made unique.
             bool degenerate = false;
             ws.chosen.resize(static_cast<std::size_t>(pick));  // n ≥ 3 here
             std::uint64_t hashes[kMaxHashedFaces];
