@@ -41,8 +41,6 @@ namespace singularis::solver
         void solveUnit(int r, Eigen::Ref<Eigen::VectorXd> x) const;
 
     private:
-        void substitute(double *b, int first) const;
-
         Eigen::MatrixXd lu_;
         std::vector<int> swaps_;  ///< row k was exchanged with row swaps_[k] ≥ k
         std::vector<int> rowCount_;
