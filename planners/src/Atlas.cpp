@@ -116,7 +116,6 @@ namespace singularis::planners
             !(parameters_.alpha < M_PI / 2.0))
             throw std::invalid_argument("the atlas needs r > 0, epsilon > 0 and 0 < alpha < pi/2");
         index_ = std::make_unique<CentreIndex>(ambient_, std::max<std::size_t>(parameters_.maxCharts, 2));
-        newtonMatrix_.resize(ambient_, ambient_);
         newtonRhs_.resize(ambient_);
         newtonStep_.resize(ambient_);
         tangentPoint_.resize(ambient_);
@@ -170,11 +169,12 @@ namespace singularis::planners
     bool Atlas::factoriseNewtonMatrix(const Eigen::Ref<const Eigen::VectorXd> &x, const Eigen::MatrixXd &basis,
                                       solver::DenseLu &lu) const
     {
-        constraint_->jacobian(x, jacobian_);
-        newtonMatrix_.topRows(ambient_ - manifold_) = jacobian_;
-        newtonMatrix_.bottomRows(manifold_) = basis.transpose();
-        lu.compute(newtonMatrix_);
-        return jacobian_.allFinite();
+        Eigen::MatrixXd &matrix = lu.storage(ambient_);
+        constraint_->jacobian(x, matrix.topRows(ambient_ - manifold_));
+        matrix.bottomRows(manifold_) = basis.transpose();
+        const bool finite = matrix.topRows(ambient_ - manifold_).allFinite();
+        lu.computeInPlace();
+        return finite;
     }
 
     int Atlas::addChart(const Eigen::Ref<const Eigen::VectorXd> &x)

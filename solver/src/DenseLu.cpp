@@ -102,6 +102,11 @@ namespace singularis::solver
     void DenseLu::compute(const Eigen::Ref<const Eigen::MatrixXd> &a)
     {
         lu_ = a;
+        computeInPlace();
+    }
+
+    void DenseLu::computeInPlace()
+    {
         const int n = size();
         swaps_.resize(static_cast<std::size_t>(n));
         rowCount_.assign(static_cast<std::size_t>(n), 0);

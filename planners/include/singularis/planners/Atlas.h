@@ -151,7 +151,6 @@ namespace singularis::planners
         std::size_t nextOpen_ = 0;  ///< expandAll(): charts before it are closed
 
         // Newton scratch (5.8).
-        mutable Eigen::MatrixXd newtonMatrix_;
         mutable Eigen::VectorXd newtonRhs_;
         mutable Eigen::VectorXd newtonStep_;
         mutable Eigen::VectorXd tangentPoint_;

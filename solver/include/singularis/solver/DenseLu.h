@@ -23,6 +23,15 @@ namespace singularis::solver
     public:
         void compute(const Eigen::Ref<const Eigen::MatrixXd> &a);
 
+        /** The n × n storage that computeInPlace() factorises: a matrix assembled here is not
+            copied (the Newton matrices of the atlas, filled by the constraint's Jacobian). */
+        Eigen::MatrixXd &storage(int n)
+        {
+            lu_.resize(n, n);
+            return lu_;
+        }
+        void computeInPlace();
+
         int size() const
         {
             return static_cast<int>(lu_.rows());
