@@ -393,6 +393,8 @@ namespace singularis::planners
     {
         const Eigen::VectorXd start = from;
         const Eigen::VectorXd direction = to - from;
+        const Eigen::VectorXd end = to;
+        const bool endOnM = constraint_->isSatisfied(end);
         // At most 2^53 pieces, where doubles still count them exactly (ptc stops far sooner).
         const auto pieces = static_cast<long long>(std::max(1.0, std::min(std::ceil(direction.norm() / delta), 9.0e15)));
         // Newton starts from the parabola through the three previous points (equal steps in t),
@@ -410,7 +412,8 @@ namespace singularis::planners
                 near = 2.0 * previous - before;
             else
                 near = previous;
-            if (!refineInterval(owner, start, direction, t0, previous, near, t1, delta, 0, points))
+            if (!refineInterval(owner, start, direction, t0, previous, near, t1, delta, 0, points,
+                                k == pieces && endOnM ? &end : nullptr))
                 return false;
             earlier.swap(before);
             before.swap(previous);
@@ -421,11 +424,13 @@ namespace singularis::planners
 
     bool Atlas::refineInterval(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &direction, double t0,
                                const Eigen::VectorXd &x0, const Eigen::VectorXd &near, double t1, double delta,
-                               int depth, std::vector<Eigen::VectorXd> &points) const
+                               int depth, std::vector<Eigen::VectorXd> &points, const Eigen::VectorXd *end) const
     {
         const Chart &c = charts_[owner];
         Eigen::VectorXd x1(ambient_);
-        if (!psi(owner, c.psiInverse(from + t1 * direction), near, x1))
+        if (end != nullptr)
+            x1 = *end;
+        else if (!psi(owner, c.psiInverse(from + t1 * direction), near, x1))
             return false;
         if ((x1 - x0).norm() <= delta)
         {
@@ -435,10 +440,10 @@ namespace singularis::planners
         if (depth >= 12)
             return false;
         const double tm = 0.5 * (t0 + t1);
-        if (!refineInterval(owner, from, direction, t0, x0, x0, tm, delta, depth + 1, points))
+        if (!refineInterval(owner, from, direction, t0, x0, x0, tm, delta, depth + 1, points, nullptr))
             return false;
         const Eigen::VectorXd xm = points.back();
-        return refineInterval(owner, from, direction, tm, xm, xm, t1, delta, depth + 1, points);
+        return refineInterval(owner, from, direction, tm, xm, xm, t1, delta, depth + 1, points, end);
     }
 
     std::size_t Atlas::frontierCount() const

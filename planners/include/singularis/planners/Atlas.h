@@ -106,9 +106,10 @@ namespace singularis::planners
 
         /** Points of M along the segment from `from` to `to` (both on M): the ambient segment is
             mapped to chart `owner`'s parameters and through ψ, and bisected until consecutive
-            points are at most `delta` apart. Appends the points after `from`, ending with the
-            projection of `to`; false if a projection fails or `ptc` stops it (a tiny delta makes
-            a long refinement). */
+            points are at most `delta` apart. Appends the points after `from`, ending with `to`
+            itself when F(to) is within the constraint's tolerance (it is on M: it solves the
+            chart equations of its own parameters), else with its projection; false if a
+            projection fails or `ptc` stops it (a tiny delta makes a long refinement). */
         bool refineSegment(int owner, const Eigen::Ref<const Eigen::VectorXd> &from,
                            const Eigen::Ref<const Eigen::VectorXd> &to, double delta,
                            std::vector<Eigen::VectorXd> &points,
@@ -136,10 +137,11 @@ namespace singularis::planners
         std::vector<int> nearCharts(const Eigen::Ref<const Eigen::VectorXd> &x, double radius) const;
         /** Appends ψ_owner of from + t·direction for t in (t0, t1], halving the interval until
             consecutive points are at most `delta` apart; x0 is the point at t0 and Newton starts
-            from `near`. */
+            from `near`. `end`, if given, is the point at t1 (on M), not projected again. */
         bool refineInterval(int owner, const Eigen::VectorXd &from, const Eigen::VectorXd &direction,
                             double t0, const Eigen::VectorXd &x0, const Eigen::VectorXd &near, double t1,
-                            double delta, int depth, std::vector<Eigen::VectorXd> &points) const;
+                            double delta, int depth, std::vector<Eigen::VectorXd> &points,
+                            const Eigen::VectorXd *end) const;
 
         ompl::base::ConstraintPtr constraint_;
         ompl::base::RealVectorBounds domain_;
