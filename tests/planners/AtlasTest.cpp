@@ -122,3 +122,22 @@ TEST(Atlas, RefinedSegmentsStayOnTheManifoldAndWithinDelta)
     }
     EXPECT_LT((points.back() - to).norm(), 1e-10);
 }
+
+TEST(Atlas, ASegmentEndsAtItsEndPointItselfWhenThatIsOnTheManifold)
+{
+    auto atlas = sphereAtlas(0.3);
+    const int c = atlas->addChart(Eigen::Vector3d(1.0, 0.0, 0.0));
+    Eigen::VectorXd to(3);
+    ASSERT_TRUE(atlas->psi(c, Eigen::Vector2d(0.2, -0.1), to));
+    std::vector<Eigen::VectorXd> points;
+    ASSERT_TRUE(atlas->refineSegment(c, atlas->chart(c).centre(), to, 0.05, points));
+    ASSERT_GE(points.size(), 4u);
+    for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(points.back()[k], to[k]);  // not a re-projection of it
+    // Off M (‖F‖ = 0.02 ≫ the tolerance 1e-12), the end is projected through the chart instead.
+    const Eigen::VectorXd off = 1.01 * to;
+    points.clear();
+    ASSERT_TRUE(atlas->refineSegment(c, atlas->chart(c).centre(), off, 0.05, points));
+    EXPECT_NEAR(points.back().norm(), 1.0, 1e-11);
+    EXPECT_GT((points.back() - off).norm(), 5e-3);
+}
