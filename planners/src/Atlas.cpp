@@ -1,6 +1,8 @@
 #include "singularis/planners/Atlas.h"
 
 #include <algorithm>
+#include <atomic>
+#include <future>
 #include <limits>
 #include <stdexcept>
 
@@ -9,6 +11,14 @@
 
 namespace singularis::planners
 {
+    namespace
+    {
+        /** cutDomains() shares the neighbours' cuts with other threads when they read at least
+            this many vertices (a 6-D chart: hundreds of neighbours of thousands of vertices); below,
+            starting the thread would cost more than it saves. */
+        constexpr std::size_t kParallelCutVertices = 20000;
+    }
+
     /** The k-d tree over chart centres (nanoflann, dynamic: centres are added one at a time). The
         centres are copied into one array, and a point's squared distance stops growing once it
         exceeds the squared search radius: a point beyond the radius is not reported anyway, and
@@ -192,9 +202,27 @@ namespace singularis::planners
         index_->add(charts_.back().centre());
         // Candidate neighbours: centres within 2r, the balls of both charts may intersect.
         index_->search(charts_.back().centre().data(), 2.0 * parameters_.radius, near_, false);
+        // The candidates that face j, kept in coordinations_ (whose vectors are reused).
+        coordinationCount_ = 0;
         for (int i : near_)
-            if (i != j)
-                coordinate(i, j);
+        {
+            if (i == j)
+                continue;
+            if (coordinationCount_ == coordinations_.size())
+                coordinations_.emplace_back();
+            if (facing(i, j, coordinations_[coordinationCount_]))
+                ++coordinationCount_;
+        }
+        cutDomains(j);
+        for (std::size_t k = 0; k < coordinationCount_; ++k)
+        {
+            const Coordination &c = coordinations_[k];
+            if (c.cutA || c.cutB)
+            {
+                charts_[c.chart].addNeighbour(j);
+                charts_[j].addNeighbour(c.chart);
+            }
+        }
         return j;
     }
 
@@ -205,33 +233,60 @@ namespace singularis::planners
         return found;
     }
 
-    void Atlas::coordinate(int i, int j)
+    bool Atlas::facing(int i, int j, Coordination &c) const
     {
-        Chart &a = charts_[i];
-        Chart &b = charts_[j];
+        const Chart &a = charts_[i];
+        const Chart &b = charts_[j];
         Eigen::VectorXd &d = newtonStep_;
         d = b.centre() - a.centre();
-        Eigen::VectorXd &ca = parametersA_, &cb = parametersB_;
-        ca.noalias() = a.basis().transpose().lazyProduct(d);
-        cb.noalias() = -b.basis().transpose().lazyProduct(d);
+        c.chart = i;
+        c.ca.noalias() = a.basis().transpose().lazyProduct(d);
+        c.cb.noalias() = -b.basis().transpose().lazyProduct(d);
         const double r = parameters_.radius;
-        if (ca.norm() >= 2.0 * r && cb.norm() >= 2.0 * r)
-            return;
+        if (c.ca.norm() >= 2.0 * r && c.cb.norm() >= 2.0 * r)
+            return false;
         // Both centres must lie near the other's tangent space: close in R^m but on different
         // sheets of M (far along M) are not neighbours. 4ε bounds the normal deviation of a
         // same-sheet neighbour at 2r when a step of r deviates by at most ε (5.10). The normal
         // part of d has squared length ‖d‖² − ‖c‖².
         const double sheet = 4.0 * parameters_.epsilon, d2 = d.squaredNorm();
-        if (d2 - ca.squaredNorm() > sheet * sheet || d2 - cb.squaredNorm() > sheet * sheet)
-            return;
-        // The hyperplane through ∂B_i ∩ ∂B_j^i: s·c = ‖c‖²/2 (equal radii).
-        const bool cutA = ca.norm() < 2.0 * r && a.domain().cut(ca, 0.5 * ca.squaredNorm(), cutWorkspace_);
-        const bool cutB = cb.norm() < 2.0 * r && b.domain().cut(cb, 0.5 * cb.squaredNorm(), cutWorkspace_);
-        if (cutA || cutB)
+        return !(d2 - c.ca.squaredNorm() > sheet * sheet || d2 - c.cb.squaredNorm() > sheet * sheet);
+    }
+
+    void Atlas::cutDomains(int j)
+    {
+        // The hyperplane through ∂B_i ∩ ∂B_j^i: s·c = ‖c‖²/2 (equal radii). Chart j's domain
+        // takes its cuts in the order of the candidates; each neighbour's domain takes one cut,
+        // independent of all others, so that these may be shared among threads.
+        const double r = parameters_.radius;
+        std::atomic<std::size_t> next{0};
+        auto cutNeighbours = [this, r, &next](Polytope::Workspace &ws) {
+            for (std::size_t k; (k = next.fetch_add(1)) < coordinationCount_;)
+            {
+                Coordination &c = coordinations_[k];
+                c.cutA = c.ca.norm() < 2.0 * r && charts_[c.chart].domain().cut(c.ca, 0.5 * c.ca.squaredNorm(), ws);
+            }
+        };
+        std::size_t work = 0;  // vertices the neighbours' cuts read
+        for (std::size_t k = 0; k < coordinationCount_; ++k)
+            work += charts_[coordinations_[k].chart].domain().vertexCount();
+        std::vector<std::future<void>> helpers;
+        if (work >= kParallelCutVertices)
         {
-            a.addNeighbour(j);
-            b.addNeighbour(i);
+            helperWorkspaces_.resize(parameters_.threads > 1 ? parameters_.threads - 1 : 0);
+            for (Polytope::Workspace &ws : helperWorkspaces_)
+                helpers.push_back(std::async(std::launch::async, cutNeighbours, std::ref(ws)));
+            sharedCuts_ += helpers.empty() ? 0 : 1;
         }
+        Polytope &own = charts_[j].domain();
+        for (std::size_t k = 0; k < coordinationCount_; ++k)
+        {
+            Coordination &c = coordinations_[k];
+            c.cutB = c.cb.norm() < 2.0 * r && own.cut(c.cb, 0.5 * c.cb.squaredNorm(), cutWorkspace_);
+        }
+        cutNeighbours(cutWorkspace_);
+        for (std::future<void> &h : helpers)
+            h.get();
     }
 
     bool Atlas::psi(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const

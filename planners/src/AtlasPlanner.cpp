@@ -44,6 +44,7 @@ namespace singularis::planners
                                "1:1000:10000000");
         declareParam<double>("delta", this, &AtlasPlanner::setDelta, &AtlasPlanner::getDelta, "0.001:0.01:1.");
         declareParam<bool>("full_atlas", this, &AtlasPlanner::setFullAtlas, &AtlasPlanner::getFullAtlas, "0,1");
+        declareParam<unsigned>("threads", this, &AtlasPlanner::setThreads, &AtlasPlanner::getThreads, "1:1:64");
         addPlannerProgressProperty("charts INTEGER", [this] { return std::to_string(progressCharts_.load()); });
     }
 
@@ -91,6 +92,15 @@ namespace singularis::planners
             throw ompl::Exception(getName(), "max_charts must be at least 2");
         parameters_.maxCharts = maxCharts;
         atlas_.reset();
+    }
+
+    void AtlasPlanner::setThreads(unsigned threads)
+    {
+        if (threads < 1 || threads > 64)
+            throw ompl::Exception(getName(), "threads must be between 1 and 64");
+        parameters_.threads = threads;
+        if (atlas_)
+            atlas_->setThreads(threads);  // the same atlas for any number: it is kept
     }
 
     void AtlasPlanner::setDelta(double delta)

@@ -11,6 +11,7 @@
 #include <ompl/util/Console.h>
 
 #include "singularis/mechanisms/WrenchFeasibility.h"
+#include "singularis/planners/AtlasGBF.h"
 #include "singularis/planners/HexapodPlanning.h"
 #include "singularis/plugins/PluginRegistry.h"
 
@@ -102,4 +103,52 @@ TEST(RoboCraneRotation, TheStartsOnThetaZeroAreOneOrientation)  // Sect. 6.4.1
     const Eigen::Matrix3d Ra = mechanisms::tiltTorsion(a.start[3], a.start[4], a.start[5]);
     const Eigen::Matrix3d Rb = mechanisms::tiltTorsion(b.start[3], b.start[4], b.start[5]);
     EXPECT_LT((Ra - Rb).norm(), 1e-12);
+}
+
+TEST(HexapodAtlas, TwoThreadsCuttingDomainsBuildTheSameAtlasAndPath)
+{
+    // The INRIA hand's 6-D GBF: its chart domains have hundreds of neighbours of about a
+    // thousand vertices each, so the neighbours' cuts are shared (Atlas::cutDomains).
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const planners::HexapodPlanningProblem p =
+        planners::loadHexapodPlanningProblem(std::string(SINGULARIS_MODELS_DIR) + "/inria-left-hand.yaml");
+    ASSERT_EQ(p.planner, "atlas_gbf");
+    struct Run
+    {
+        std::vector<Eigen::VectorXd> states, centres;
+        std::vector<std::vector<int>> neighbours;
+        std::size_t shared = 0;
+    };
+    const auto run = [&p](unsigned threads) {
+        planners::HexapodPlanningContext c = planners::makeHexapodPlanningContext(p, planners::ConstrainedSpaceType::Projected);
+        auto planner = std::make_shared<planners::AtlasGBF>(c.setup->getSpaceInformation());
+        planners::configureHexapodPlanner(*planner, p);
+        planner->setThreads(threads);
+        c.setup->setPlanner(planner);
+        Run r;
+        EXPECT_EQ(c.setup->solve(600.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        for (const auto *s : c.setup->getSolutionPath().getStates())
+            r.states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+        const planners::Atlas &atlas = *planner->atlas();
+        for (std::size_t i = 0; i < atlas.chartCount(); ++i)
+        {
+            r.centres.push_back(atlas.chart(static_cast<int>(i)).centre());
+            r.neighbours.push_back(atlas.chart(static_cast<int>(i)).neighbours());
+        }
+        r.shared = atlas.sharedCutCount();
+        return r;
+    };
+    const Run one = run(1), two = run(2);
+    EXPECT_EQ(one.shared, 0u);
+    EXPECT_GT(two.shared, 10u);
+    ASSERT_EQ(one.centres.size(), two.centres.size());
+    for (std::size_t i = 0; i < one.centres.size(); ++i)
+    {
+        ASSERT_EQ(one.centres[i], two.centres[i]) << "chart " << i;  // to the bit
+        ASSERT_EQ(one.neighbours[i], two.neighbours[i]) << "chart " << i;
+    }
+    ASSERT_EQ(one.states.size(), two.states.size());
+    for (std::size_t i = 0; i < one.states.size(); ++i)
+        EXPECT_EQ(one.states[i], two.states[i]) << "state " << i;
+    EXPECT_EQ(verify(p, two.states), "");
 }

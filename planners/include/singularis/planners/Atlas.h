@@ -24,6 +24,9 @@ namespace singularis::planners
         unsigned maxCharts = 1000000;
         int maxHalvings = 10;        ///< α ← α/2 at most this often before a vertex is blocked
         unsigned newtonIterations = 30;
+        /** Threads that cut the neighbours' domains when a chart is inserted. The cuts of
+            different domains are independent, so the atlas is the same for any number. */
+        unsigned threads = 1;
     };
 
     /** Henderson's multiple-hypersphere atlas of M = {x : F(x) = 0} (Sect. 5.3).
@@ -52,6 +55,16 @@ namespace singularis::planners
         const AtlasParameters &parameters() const
         {
             return parameters_;
+        }
+        /** AtlasParameters::threads, which does not change the atlas. */
+        void setThreads(unsigned threads)
+        {
+            parameters_.threads = threads;
+        }
+        /** Chart insertions whose neighbours' cuts were shared among threads. */
+        std::size_t sharedCutCount() const
+        {
+            return sharedCuts_;
         }
         const ompl::base::Constraint &constraint() const
         {
@@ -132,8 +145,20 @@ namespace singularis::planners
                                    solver::DenseLu &lu) const;
         /** Newton (5.7)–(5.8) from x towards ψ_i(s), with tangentPoint_ = x_i + Φ_i s set. */
         bool project(int chart, const Eigen::Ref<const Eigen::VectorXd> &s, Eigen::Ref<Eigen::VectorXd> x) const;
+        /** A candidate neighbour i of a new chart j: the hyperplanes that would cut each domain. */
+        struct Coordination
+        {
+            int chart;
+            Eigen::VectorXd ca, cb;  ///< x_j in chart i's parameters, x_i in chart j's
+            bool cutA = false, cutB = false;
+        };
         int insertChart(const Eigen::VectorXd &x, Eigen::MatrixXd basis);
-        void coordinate(int i, int j);
+        /** False when charts i and j cannot be neighbours (too far apart in both charts, or on
+            different sheets of M); otherwise their parameters in `c`. */
+        bool facing(int i, int j, Coordination &c) const;
+        /** Cuts the new chart j's domain by each coordination in order, and the neighbours'
+            domains, shared with parameters_.threads − 1 more threads when they are large. */
+        void cutDomains(int j);
         std::vector<int> nearCharts(const Eigen::Ref<const Eigen::VectorXd> &x, double radius) const;
         /** Appends ψ_owner of from + t·direction for t in (t0, t1], halving the interval until
             consecutive points are at most `delta` apart; x0 is the point at t0 and Newton starts
@@ -164,8 +189,11 @@ namespace singularis::planners
         mutable int chordChart_ = -1;
         mutable Eigen::HouseholderQR<Eigen::MatrixXd> qr_;
         mutable Eigen::HouseholderQR<Eigen::MatrixXd> thinQr_;  ///< of Z, m×n
-        Eigen::VectorXd parametersA_, parametersB_;  ///< coordinate() scratch
         Polytope::Workspace cutWorkspace_;
+        std::vector<Polytope::Workspace> helperWorkspaces_;  ///< of cutDomains()'s other threads
+        std::vector<Coordination> coordinations_;  ///< insertChart(): the first coordinationCount_ face the new chart
+        std::size_t coordinationCount_ = 0;
+        std::size_t sharedCuts_ = 0;
         std::vector<int> near_;
     };
 }

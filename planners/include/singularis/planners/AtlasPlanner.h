@@ -107,6 +107,13 @@ namespace singularis::planners
         {
             return fullAtlas_;
         }
+        /** Threads that cut chart domains (Atlas::cutDomains); the atlas and path are the same
+            for any number. */
+        void setThreads(unsigned threads);
+        unsigned getThreads() const
+        {
+            return parameters_.threads;
+        }
 
         void setTransitionCost(TransitionCost cost);
         /** An empty heuristic means C_ST(x, x_g). */
