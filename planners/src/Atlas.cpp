@@ -5,6 +5,7 @@
 #include <future>
 #include <limits>
 #include <stdexcept>
+#include <system_error>
 
 #include <Eigen/QR>
 #include <nanoflann.hpp>
@@ -274,8 +275,15 @@ namespace singularis::planners
         if (work >= kParallelCutVertices)
         {
             helperWorkspaces_.resize(parameters_.threads > 1 ? parameters_.threads - 1 : 0);
-            for (Polytope::Workspace &ws : helperWorkspaces_)
-                helpers.push_back(std::async(std::launch::async, cutNeighbours, std::ref(ws)));
+            try
+            {
+                for (Polytope::Workspace &ws : helperWorkspaces_)
+                    helpers.push_back(std::async(std::launch::async, cutNeighbours, std::ref(ws)));
+            }
+            catch (const std::system_error &)
+            {
+                // No thread to be had: the threads started, and this one, do the rest.
+            }
             sharedCuts_ += helpers.empty() ? 0 : 1;
         }
         Polytope &own = charts_[j].domain();
