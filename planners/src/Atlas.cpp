@@ -268,13 +268,13 @@ namespace singularis::planners
                 c.cutA = c.ca.norm() < 2.0 * r && charts_[c.chart].domain().cut(c.ca, 0.5 * c.ca.squaredNorm(), ws);
             }
         };
-        std::size_t work = 0;  // vertices the neighbours' cuts read
-        for (std::size_t k = 0; k < coordinationCount_; ++k)
-            work += charts_[coordinations_[k].chart].domain().vertexCount();
         std::vector<std::future<void>> helpers;
+        std::size_t work = 0;  // vertices the neighbours' cuts read, counted only if they may be shared
+        for (std::size_t k = 0; parameters_.threads > 1 && k < coordinationCount_; ++k)
+            work += charts_[coordinations_[k].chart].domain().vertexCount();
         if (work >= kParallelCutVertices)
         {
-            helperWorkspaces_.resize(parameters_.threads > 1 ? parameters_.threads - 1 : 0);
+            helperWorkspaces_.resize(parameters_.threads - 1);
             try
             {
                 for (Polytope::Workspace &ws : helperWorkspaces_)
