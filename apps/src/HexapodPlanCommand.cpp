@@ -140,6 +140,8 @@ namespace singularis::apps
         json["charts"] = chartCount(*planner, *context.setup);
         json["time_s"] = context.setup->getLastPlanComputationTime();
         json["interrupted"] = interrupted;
+        const std::string stoppedBy = json["status"] == "timeout" ? stopCause(*planner, interrupted) : std::string();
+        json["stopped_by"] = stoppedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(stoppedBy);
         std::vector<std::pair<std::string, std::string>> outputs{{out, json.dump(2) + "\n"}};
         if (svg)
         {
@@ -163,6 +165,8 @@ namespace singularis::apps
         writeAllAtomically(outputs);
         std::cerr << "plan: " << json["status"].get<std::string>() << " in " << json["time_s"].get<double>() << " s, "
                   << json["charts"].get<std::size_t>() << " charts";
+        if (!stoppedBy.empty())
+            std::cerr << " (stopped by " << stoppedBy << ")";
         if (any)
             std::cerr << ", " << states.size() << " states, " << feasible << " verified wrench-feasible";
         std::cerr << "\n";

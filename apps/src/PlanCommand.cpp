@@ -213,6 +213,7 @@ namespace singularis::apps
         out["search_time_s"] = report.searchSeconds ? jsonNumber(*report.searchSeconds) : nlohmann::json(nullptr);
         out["solve_time_s"] = report.solveSeconds ? jsonNumber(*report.solveSeconds) : nlohmann::json(nullptr);
         out["interrupted"] = report.interrupted;
+        out["stopped_by"] = report.stoppedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.stoppedBy);
         return out;
     }
 
@@ -340,11 +341,23 @@ namespace singularis::apps
         return 0;
     }
 
+    std::string stopCause(const ompl::base::Planner &planner, bool interrupted)
+    {
+        if (interrupted)
+            return "interrupt";
+        const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(&planner);
+        const std::string limit = atlasPlanner ? atlasPlanner->limitReached() : std::string();
+        return limit.empty() ? "time_limit" : limit;
+    }
+
     void showProgress(ompl::base::Planner &planner)
     {
         if (auto *atlasPlanner = dynamic_cast<planners::AtlasPlanner *>(&planner))
-            atlasPlanner->setProgressCallback([](std::size_t charts, double seconds) {
-                std::cerr << "plan: " << charts << " charts, " << seconds << " s\n";
+            atlasPlanner->setProgressCallback([atlasPlanner](std::size_t charts, double seconds) {
+                const planners::Atlas *atlas = atlasPlanner->atlas();
+                std::cerr << "plan: " << charts << " charts, " << seconds << " s, "
+                          << std::lround(atlas ? static_cast<double>(atlas->memoryBytes()) / (1024.0 * 1024.0) : 0.0)
+                          << " MB\n";
             });
     }
 
@@ -410,6 +423,8 @@ namespace singularis::apps
         else
             report.status = atlasPlanner && atlasPlanner->noPathProved() ? "no_path" : "timeout";
         report.interrupted = interrupt && interrupt->load() && report.status == "timeout";
+        if (report.status == "timeout")
+            report.stoppedBy = stopCause(*run.planner, report.interrupted);
         return run;
     }
 
@@ -472,6 +487,8 @@ namespace singularis::apps
             outputs.emplace_back(vm["svg"].as<std::string>(), planSvg(problem, context, report, run.atlas()));
         writeAllAtomically(outputs);
         std::cerr << "plan: " << report.status << " in " << report.seconds << " s, " << report.charts << " charts";
+        if (!report.stoppedBy.empty())
+            std::cerr << " (stopped by " << report.stoppedBy << ")";
         if (!report.states.empty())
             std::cerr << ", " << report.states.size() << " states, length " << json["length"].get<double>();
         std::cerr << "\n";

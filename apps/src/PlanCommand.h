@@ -28,6 +28,7 @@ namespace singularis::apps
         std::optional<double> searchSeconds; ///< atlas planners: AtlasPlanner::searchSeconds()
         std::optional<double> solveSeconds;  ///< atlas planners: AtlasPlanner::solveSeconds()
         bool interrupted = false;            ///< stopped by Ctrl-C (status timeout)
+        std::string stoppedBy;               ///< of a timeout: stopCause(); empty otherwise
     };
 
     /** A finished planner run: its OMPL objects (the atlas planners keep their atlas) and report. */
@@ -41,8 +42,12 @@ namespace singularis::apps
         const planners::Atlas *atlas() const;
     };
 
-    /** An atlas planner reports its progress on stderr ("plan: N charts, T s", as
-        AtlasPlanner::setProgressCallback calls it); other planners are left as they are. */
+    /** What stopped a run whose status is timeout: "interrupt" (Ctrl-C), an atlas planner's
+        limit ("max_charts", "max_memory"), else "time_limit". */
+    std::string stopCause(const ompl::base::Planner &planner, bool interrupted);
+    /** An atlas planner reports its progress on stderr ("plan: N charts, T s, M MB", the atlas's
+        memory last, as AtlasPlanner::setProgressCallback calls it); other planners are left as
+        they are. */
     void showProgress(ompl::base::Planner &planner);
     /** The charts of the solve: an atlas planner's own, or those of OMPL's AtlasStateSpace
         (`space: atlas`); 0 for other spaces. */

@@ -212,7 +212,10 @@ namespace singularis::planners
             if (coordinationCount_ == coordinations_.size())
                 coordinations_.emplace_back();
             if (facing(i, j, coordinations_[coordinationCount_]))
+            {
+                coordinations_[coordinationCount_].memory = charts_[i].memoryBytes();
                 ++coordinationCount_;
+            }
         }
         cutDomains(j);
         for (std::size_t k = 0; k < coordinationCount_; ++k)
@@ -223,7 +226,9 @@ namespace singularis::planners
                 charts_[c.chart].addNeighbour(j);
                 charts_[j].addNeighbour(c.chart);
             }
+            memory_ = memory_ + charts_[c.chart].memoryBytes() - c.memory;  // may shrink (Polytope::widen)
         }
+        memory_ += charts_[j].memoryBytes() + static_cast<std::size_t>(ambient_) * sizeof(double);
         return j;
     }
 

@@ -9,6 +9,7 @@
 #include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
+#include <unistd.h>
 
 #include "singularis/state_spaces/SingularityFreeConstraint.h"
 
@@ -21,6 +22,13 @@ namespace singularis::planners
         Eigen::VectorXd toVector(const ompl::base::State *state)
         {
             return *state->as<StateType>();
+        }
+
+        /** Half the physical memory (sysconf), in bytes; 0 (no bound) if it cannot be read. */
+        std::size_t halfPhysicalMemory()
+        {
+            const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+            return pages > 0 && pageSize > 0 ? static_cast<std::size_t>(pages) / 2 * static_cast<std::size_t>(pageSize) : 0;
         }
 
         /** Eq. (5.15). */
@@ -36,6 +44,7 @@ namespace singularis::planners
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.multithreaded = false;
+        parameters_.maxMemory = halfPhysicalMemory();
         declareParam<double>("r", this, &AtlasPlanner::setRadius, &AtlasPlanner::getRadius, "0.001:0.01:10.");
         declareParam<double>("epsilon", this, &AtlasPlanner::setEpsilon, &AtlasPlanner::getEpsilon, "0.001:0.01:10.");
         declareParam<double>("alpha", this, &AtlasPlanner::setAlpha, &AtlasPlanner::getAlpha, "0.01:0.01:1.57");
@@ -44,6 +53,8 @@ namespace singularis::planners
                                "1:1000:10000000");
         declareParam<double>("delta", this, &AtlasPlanner::setDelta, &AtlasPlanner::getDelta, "0.001:0.01:1.");
         declareParam<bool>("full_atlas", this, &AtlasPlanner::setFullAtlas, &AtlasPlanner::getFullAtlas, "0,1");
+        declareParam<double>("max_memory", this, &AtlasPlanner::setMaxMemory, &AtlasPlanner::getMaxMemory,
+                             "0:1024:1000000000");
         declareParam<unsigned>("threads", this, &AtlasPlanner::setThreads, &AtlasPlanner::getThreads, "1:1:64");
         addPlannerProgressProperty("charts INTEGER", [this] { return std::to_string(progressCharts_.load()); });
     }
@@ -92,6 +103,22 @@ namespace singularis::planners
             throw ompl::Exception(getName(), "max_charts must be at least 2");
         parameters_.maxCharts = maxCharts;
         atlas_.reset();
+    }
+
+    void AtlasPlanner::setMaxMemory(double megabytes)
+    {
+        if (!(megabytes >= 0.0 && megabytes <= 1e9))
+            throw ompl::Exception(getName(), "max_memory must be between 0 (no bound) and 1e9 megabytes");
+        parameters_.maxMemory = static_cast<std::size_t>(megabytes * kMegabyte);
+        if (atlas_)
+            atlas_->setMaxMemory(parameters_.maxMemory);
+    }
+
+    std::string AtlasPlanner::limitReached() const
+    {
+        if (!atlas_ || !atlas_->full())
+            return {};
+        return atlas_->memoryFull() ? "max_memory" : "max_charts";
     }
 
     void AtlasPlanner::setThreads(unsigned threads)
@@ -484,8 +511,9 @@ namespace singularis::planners
             }
             if (stopped)
             {
-                OMPL_INFORM("%s: stopped after %zu charts%s", getName().c_str(), atlas_->chartCount(),
-                            atlas_->full() ? " (max_charts)" : "");
+                const std::string limit = limitReached();
+            OMPL_INFORM("%s: stopped after %zu charts (%.0f MB)%s%s", getName().c_str(), atlas_->chartCount(),
+                        static_cast<double>(atlas_->memoryBytes()) / kMegabyte, limit.empty() ? "" : " by ", limit.c_str());
                 return ompl::base::PlannerStatus::TIMEOUT;
             }
             if (path.empty())

@@ -11,6 +11,12 @@ namespace singularis::planners
     {
     }
 
+    std::size_t Chart::memoryBytes() const
+    {
+        return sizeof(Chart) + static_cast<std::size_t>(centre_.size() + basis_.size()) * sizeof(double) +
+               domain_.memoryBytes() + neighbours_.capacity() * sizeof(int);
+    }
+
     bool Chart::frontier() const
     {
         for (std::size_t i = 0; i < domain_.vertexCount(); ++i)

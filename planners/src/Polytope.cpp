@@ -120,6 +120,13 @@ namespace singularis::planners
         }
     }
 
+    std::size_t Polytope::memoryBytes() const
+    {
+        return points_.capacity() * sizeof(double) + faces_.capacity() * sizeof(int) + faceCount_.capacity() * sizeof(int) +
+               neighbours_.capacity() * sizeof(int) + neighbourCount_.capacity() * sizeof(int) + blocked_.capacity() +
+               normals_.capacity() * sizeof(double) + offsets_.capacity() * sizeof(double);
+    }
+
     std::vector<std::pair<int, int>> Polytope::edges() const
     {
         std::vector<std::pair<int, int>> found;

@@ -132,8 +132,12 @@ TEST(PlanCli, DisconnectedQueryReportsNoPathWithExitZero)  // Algorithm 5.1, lin
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json j = readJson(out);
     EXPECT_EQ(j["status"], "no_path");
+    EXPECT_TRUE(j["stopped_by"].is_null());
     EXPECT_TRUE(j["states"].empty());
-    EXPECT_GT(j["charts"].get<int>(), 100);
+    EXPECT_GT(j["charts"].get<int>(), 1000);
+    // Progress every 1000 charts, the atlas's memory last.
+    EXPECT_NE(r.err.find("plan: 1002 charts, "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(" MB\n", r.err.find("plan: 1002 charts, ")), std::string::npos) << r.err;
     // No path, so no sign was seen: null like the length, not 0.
     EXPECT_TRUE(j["det_Ly_sign_changes"].is_null());
     EXPECT_TRUE(j["det_Lz_sign_changes"].is_null());
@@ -201,12 +205,52 @@ TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
     const CliRun r = runCli("plan " + singularis::test::modelPath("three-rrr-mode-change") + " --time-limit 0.01 --out " + out);
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(readJson(out)["status"], "timeout");
+    EXPECT_EQ(readJson(out)["stopped_by"], "time_limit");
+    EXPECT_NE(r.err.find("(stopped by time_limit)"), std::string::npos) << r.err;
 
     // The path refinement obeys the limit too: a tiny delta made it run on, past any limit.
     const std::string tiny = sinusoidVariant("tiny-delta", "  r: 0.25\n", "  r: 0.25\n  delta: 1.0e-9\n");
     const CliRun t = runCli("plan " + tiny + " --time-limit 0.5 --out " + out);
     EXPECT_EQ(t.status, 1) << t.err;
     EXPECT_EQ(readJson(out)["status"], "timeout");
+}
+
+TEST(PlanCli, TheAtlasLimitThatStoppedThePlannerIsNamed)
+{
+    const std::string out = scratch("limits.json");
+    const CliRun solved = runCli("plan " + singularis::test::modelPath("sinusoid-plan") + " --out " + out);
+    ASSERT_EQ(solved.status, 0) << solved.err;
+    EXPECT_TRUE(readJson(out)["stopped_by"].is_null());
+
+    const std::string charts = sinusoidVariant("max-charts", "  r: 0.25\n", "  r: 0.25\n  max_charts: 5\n");
+    const CliRun c = runCli("plan " + charts + " --out " + out);
+    EXPECT_EQ(c.status, 1) << c.err;
+    EXPECT_EQ(readJson(out)["status"], "timeout");
+    EXPECT_EQ(readJson(out)["stopped_by"], "max_charts");
+    EXPECT_EQ(readJson(out)["charts"], 5);
+    EXPECT_NE(c.err.find("(stopped by max_charts)"), std::string::npos) << c.err;
+
+    // A few kilobytes hold a few charts of the 2-D atlas (the solved run needs hundreds).
+    const std::string memory = sinusoidVariant("max-memory", "  r: 0.25\n", "  r: 0.25\n  parameters: {max_memory: 0.01}\n");
+    const CliRun m = runCli("plan " + memory + " --out " + out);
+    EXPECT_EQ(m.status, 1) << m.err;
+    EXPECT_EQ(readJson(out)["stopped_by"], "max_memory");
+    EXPECT_LT(readJson(out)["charts"].get<std::size_t>(), 20u);
+    EXPECT_NE(m.err.find("(stopped by max_memory)"), std::string::npos) << m.err;
+
+    // A hexapod's 6-D charts: 10 MB hold a few dozen of the INRIA hand's.
+    std::string text = readText(singularis::test::modelPath("inria-left-hand"));
+    const std::string from = "  time_limit: 60\n";
+    ASSERT_NE(text.find(from), std::string::npos);
+    const std::string hand = scratch("inria-max-memory.yaml");
+    std::ofstream(hand) << text.replace(text.find(from), from.size(), from + "  parameters: {max_memory: 10}\n");
+    const CliRun h = runCli("plan " + hand + " --out " + out);
+    EXPECT_EQ(h.status, 1) << h.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "timeout");
+    EXPECT_EQ(j["stopped_by"], "max_memory");
+    EXPECT_GT(j["charts"].get<std::size_t>(), 2u);
+    EXPECT_LT(j["charts"].get<std::size_t>(), 100u);
 }
 
 TEST(PlanCli, AnInfiniteTimeLimitMeansNoLimitAndAGoalAtTheStartIsReachedAtOnce)
@@ -402,6 +446,7 @@ TEST(PlanCli, CtrlCStopsThePlannerAndStillWritesThePathFile)
     const nlohmann::json j = readJson(out);
     EXPECT_EQ(j["status"], "timeout");
     EXPECT_TRUE(j["interrupted"].get<bool>());
+    EXPECT_EQ(j["stopped_by"], "interrupt");
     EXPECT_LT(j["time_s"].get<double>(), 60.0);
 }
 

@@ -5,6 +5,8 @@
 #include <queue>
 #include <type_traits>
 
+#include <unistd.h>
+
 #include <ompl/util/Console.h>
 
 #include "PlanningTestUtils.h"
@@ -256,12 +258,18 @@ TEST_F(AtlasPlanner, DeclaresItsParametersByName)
 {
     planners::PlanningProblem problem;
     auto [context, planner] = bundledProblem<planners::AtlasGBF>("sinusoid-plan", problem);
-    for (const char *name : {"r", "epsilon", "alpha", "b_max", "max_charts", "delta", "full_atlas"})
+    for (const char *name : {"r", "epsilon", "alpha", "b_max", "max_charts", "max_memory", "delta", "full_atlas", "threads"})
         EXPECT_TRUE(planner->params().hasParam(name)) << name;
     EXPECT_TRUE(planner->params().setParam("r", "0.3"));
     EXPECT_DOUBLE_EQ(planner->getRadius(), 0.3);
     EXPECT_TRUE(planner->params().setParam("max_charts", "1234"));
     EXPECT_EQ(planner->getMaxCharts(), 1234u);
+    // max_memory: half the physical memory unless set, in MB.
+    const double half = static_cast<double>(sysconf(_SC_PHYS_PAGES) / 2) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    EXPECT_NEAR(planner->getMaxMemory(), half / (1024.0 * 1024.0), 1.0);
+    EXPECT_TRUE(planner->params().setParam("max_memory", "64"));
+    EXPECT_DOUBLE_EQ(planner->getMaxMemory(), 64.0);
+    EXPECT_THROW(planner->setMaxMemory(-1.0), ompl::Exception);
 }
 
 TEST_F(AtlasAStar, UsesThePluggableTransitionCostAndHeuristic)  // (5.14)–(5.16)

@@ -29,7 +29,7 @@ namespace
     };
 
     /** An atlas of the unit sphere in the domain [−2, 2]² × [zMin, 2]. */
-    std::unique_ptr<Atlas> sphereAtlas(double r, double zMin = -2.0)
+    std::unique_ptr<Atlas> sphereAtlas(double r, double zMin = -2.0, std::size_t maxMemory = 0)
     {
         ompl::base::RealVectorBounds bounds(3);
         bounds.setLow(-2.0);
@@ -38,6 +38,7 @@ namespace
         AtlasParameters p;
         p.radius = r;
         p.epsilon = 0.1;
+        p.maxMemory = maxMemory;
         return std::make_unique<Atlas>(std::make_shared<Sphere>(), bounds, p);
     }
 }
@@ -82,6 +83,40 @@ TEST(Atlas, FullAtlasCoversTheWholeSphereWithoutHoles)  // Sect. 5.3, Fig. 5.4
         const Eigen::Vector3d p = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
         EXPECT_GE(atlas->owningChart(p), 0) << p.transpose();
     }
+}
+
+/** What Atlas::memoryBytes() should be: every chart's own bytes and its centre in the k-d tree. */
+std::size_t chartBytes(const Atlas &atlas)
+{
+    std::size_t bytes = 0;
+    for (std::size_t i = 0; i < atlas.chartCount(); ++i)
+        bytes += atlas.chart(static_cast<int>(i)).memoryBytes() + 3 * sizeof(double);
+    return bytes;
+}
+
+TEST(Atlas, TracksTheMemoryOfItsChartsAndStopsAtTheMemoryBound)
+{
+    // The full atlas of the sphere: the running count equals the sum over the charts, whose
+    // domains kept growing as later neighbours cut them.
+    auto full = sphereAtlas(0.3);
+    full->addChart(Eigen::Vector3d(0.0, 0.0, -1.0));
+    ASSERT_TRUE(full->expandAll(ompl::base::plannerNonTerminatingCondition()));
+    EXPECT_FALSE(full->memoryFull());
+    EXPECT_EQ(full->memoryBytes(), chartBytes(*full));
+    EXPECT_GT(full->memoryBytes(), full->chartCount() * sizeof(singularis::planners::Chart));
+
+    // Bounded by a third of that, the same expansion stops (false, as at max_charts) once the
+    // charts hold the bound, with fewer charts and the count still exact.
+    const std::size_t bound = full->memoryBytes() / 3;
+    auto bounded = sphereAtlas(0.3, -2.0, bound);
+    bounded->addChart(Eigen::Vector3d(0.0, 0.0, -1.0));
+    EXPECT_FALSE(bounded->expandAll(ompl::base::plannerNonTerminatingCondition()));
+    EXPECT_TRUE(bounded->memoryFull());
+    EXPECT_TRUE(bounded->full());
+    EXPECT_GE(bounded->memoryBytes(), bound);
+    EXPECT_EQ(bounded->memoryBytes(), chartBytes(*bounded));
+    EXPECT_LT(bounded->chartCount(), full->chartCount() / 2);
+    EXPECT_GT(bounded->chartCount(), full->chartCount() / 6);
 }
 
 TEST(Atlas, ChartsOutsideTheDomainAreClosedAndNotExpanded)  // Sect. 5.3, closed charts

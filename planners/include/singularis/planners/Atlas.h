@@ -22,6 +22,9 @@ namespace singularis::planners
         double epsilon = 0.25;       ///< ε of (5.10): largest distance from T_{x_i}M to a new centre
         double alpha = M_PI / 8.0;   ///< largest angle between neighbouring tangent spaces (5.11)
         unsigned maxCharts = 1000000;
+        /** Bytes the charts may hold (memoryBytes()) before expansion stops as at maxCharts; 0: no
+            bound. A 6-D chart's domain keeps thousands of vertices. */
+        std::size_t maxMemory = 0;
         int maxHalvings = 10;        ///< α ← α/2 at most this often before a vertex is blocked
         unsigned newtonIterations = 30;
         /** Threads that cut the neighbours' domains when a chart is inserted. The cuts of
@@ -61,6 +64,11 @@ namespace singularis::planners
         {
             parameters_.threads = threads;
         }
+        /** AtlasParameters::maxMemory, for the charts still to come. */
+        void setMaxMemory(std::size_t bytes)
+        {
+            parameters_.maxMemory = bytes;
+        }
         /** Chart insertions whose neighbours' cuts were shared among threads. */
         std::size_t sharedCutCount() const
         {
@@ -91,10 +99,20 @@ namespace singularis::planners
             components of M ∩ D holding the charts created so far. False when stopped. */
         bool expandAll(const ompl::base::PlannerTerminationCondition &ptc);
 
-        /** The chart limit (maxCharts) was reached. */
+        /** The chart limit (maxCharts) or the memory bound (maxMemory) was reached. */
         bool full() const
         {
-            return charts_.size() >= parameters_.maxCharts;
+            return charts_.size() >= parameters_.maxCharts || memoryFull();
+        }
+        /** The charts hold at least maxMemory bytes (when that is set). */
+        bool memoryFull() const
+        {
+            return parameters_.maxMemory > 0 && memory_ >= parameters_.maxMemory;
+        }
+        /** Bytes held by the charts (Chart::memoryBytes()) and their centres in the k-d tree. */
+        std::size_t memoryBytes() const
+        {
+            return memory_;
         }
 
         /** ψ_i(s) (5.7): the solution of F(x) = 0, Φ_iᵀ(x − x_i − Φ_i s) = 0 from the tangent
@@ -151,6 +169,7 @@ namespace singularis::planners
             int chart;
             Eigen::VectorXd ca, cb;  ///< x_j in chart i's parameters, x_i in chart j's
             bool cutA = false, cutB = false;
+            std::size_t memory = 0;  ///< chart i's memoryBytes() before the cuts
         };
         int insertChart(const Eigen::VectorXd &x, Eigen::MatrixXd basis);
         /** False when charts i and j cannot be neighbours (too far apart in both charts, or on
@@ -194,6 +213,7 @@ namespace singularis::planners
         std::vector<Coordination> coordinations_;  ///< insertChart(): the first coordinationCount_ face the new chart
         std::size_t coordinationCount_ = 0;
         std::size_t sharedCuts_ = 0;
+        std::size_t memory_ = 0;  ///< memoryBytes()
         std::vector<int> near_;
     };
 }

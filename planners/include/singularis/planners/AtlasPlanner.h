@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -54,7 +55,7 @@ namespace singularis::planners
         charts whose best path used it reopened; from then on each popped chart's transition is
         refined before the chart closes. If no open chart is left the status is ABORT with
         noPathProved() true and an AtlasClosedProof on the problem definition — "no path at this
-        resolution", not a timeout; the time limit and max_charts give TIMEOUT.
+        resolution", not a timeout; the time limit, max_charts and max_memory give TIMEOUT.
 
         With full_atlas, the first solve() covers the whole component of M ∩ D that holds the
         start, and every later query whose start lies in it is a graph search on the chart graph
@@ -96,6 +97,17 @@ namespace singularis::planners
         {
             return parameters_.maxCharts;
         }
+        /** Megabytes the atlas's charts may hold (Atlas::memoryBytes()) before the search stops as
+            at max_charts; 0: no bound. The default is half the machine's physical memory, so that
+            a long 6-D search stops with its atlas instead of being killed for lack of memory. */
+        void setMaxMemory(double megabytes);
+        double getMaxMemory() const
+        {
+            return static_cast<double>(parameters_.maxMemory) / kMegabyte;
+        }
+        /** The atlas limit that stopped the last solve(): "max_charts", "max_memory", or empty
+            (none was reached). */
+        std::string limitReached() const;
         /** Largest distance between consecutive states of the refined path. */
         void setDelta(double delta);
         double getDelta() const
@@ -200,6 +212,8 @@ namespace singularis::planners
         bool validInDomain(const Eigen::VectorXd &x, ompl::base::State *scratch) const;
         void freeDataStates() const;
         double heuristic(const Eigen::VectorXd &x, const Eigen::VectorXd &goal) const;
+
+        static constexpr double kMegabyte = 1024.0 * 1024.0;
 
         bool greedy_;
         AtlasParameters parameters_;

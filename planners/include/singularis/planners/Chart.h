@@ -62,6 +62,8 @@ namespace singularis::planners
         /** Some vertex of P_i is blocked: expansion failed there even with the smallest step. */
         bool frontier() const;
 
+        /** Bytes held by the chart: centre, basis, domain and neighbour list. */
+        std::size_t memoryBytes() const;
         const std::vector<int> &neighbours() const
         {
             return neighbours_;

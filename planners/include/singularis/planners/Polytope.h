@@ -87,6 +87,9 @@ namespace singularis::planners
         bool cut(const Eigen::Ref<const Eigen::VectorXd> &a, double beta, Workspace &workspace);
         bool cut(const Eigen::Ref<const Eigen::VectorXd> &a, double beta);
 
+        /** Bytes held by the vertices, their faces and neighbours, and the cuts (capacities). */
+        std::size_t memoryBytes() const;
+
         /** s satisfies every cut and the cube, with `tolerance`. */
         bool contains(const Eigen::Ref<const Eigen::VectorXd> &s, double tolerance = 1e-9) const;
 
