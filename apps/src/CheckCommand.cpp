@@ -44,10 +44,10 @@ namespace singularis::apps
         /** The planning summary of a hexapod problem file, whose planner is configured as `plan`
             configures it (its `parameters:` checked); `manifold` becomes the size of its navigation
             manifold with the file's pose constraints. */
-        std::string hexapodPlanningSummary(const std::string &path, std::string &manifold)
+        std::string hexapodPlanningSummary(const mechanisms::HexapodFile &file, std::string &manifold)
         {
-            const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(path);
-            checkFilePlanner(path, problem);
+            const planners::HexapodPlanningProblem problem = planners::loadHexapodPlanningProblem(file);
+            checkFilePlanner(file.path, problem);
             const HexapodPlanRun run = prepareHexapodPlanner(problem, problem.planner);
             const ompl::base::Constraint &c = *run.context.constraint;
             manifold = "navigation manifold: " + std::to_string(c.getCoDimension()) + " equations in " +
@@ -62,7 +62,7 @@ namespace singularis::apps
             const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(path);
             const mechanisms::Hexapod &h = file.hexapod;
             std::string manifold = "navigation manifold: 84 equations in 90 variables (6.13), dimension 6\n";
-            const std::string planning = file.root["planning"] ? hexapodPlanningSummary(path, manifold) : std::string();
+            const std::string planning = file.root["planning"] ? hexapodPlanningSummary(file, manifold) : std::string();
             const char *frames[] = {"base", "platform", "com"};
             const Eigen::IOFormat vector(6, Eigen::DontAlignCols, ", ", ", ");
             std::cout << "mechanism: " << file.name << " (hexapod, "

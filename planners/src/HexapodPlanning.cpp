@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include <Eigen/QR>
 #include <ompl/base/ConstrainedSpaceInformation.h>
@@ -138,8 +139,14 @@ namespace singularis::planners
 
     HexapodPlanningProblem loadHexapodPlanningProblem(const std::string &path)
     {
+        return loadHexapodPlanningProblem(mechanisms::loadHexapodFile(path));
+    }
+
+    HexapodPlanningProblem loadHexapodPlanningProblem(mechanisms::HexapodFile file)
+    {
         HexapodPlanningProblem p;
-        p.file = mechanisms::loadHexapodFile(path);
+        p.file = std::move(file);
+        const std::string &path = p.file.path;
         const mechanisms::Hexapod &h = p.file.hexapod;
         mechanisms::YamlReader in(path);
         in.readConstants(p.file.root["constants"]);

@@ -52,6 +52,8 @@ namespace singularis::planners
         (file:line:column) for every bad value, and for a start or goal that the pose constraints do
         not determine, that is not wrench-feasible, or that lies outside the domain. */
     HexapodPlanningProblem loadHexapodPlanningProblem(const std::string &path);
+    /** The same, for a hexapod file already read (its `planning:` section). */
+    HexapodPlanningProblem loadHexapodPlanningProblem(mechanisms::HexapodFile file);
 
     /** The OMPL objects of a hexapod problem. */
     struct HexapodPlanningContext
