@@ -512,8 +512,9 @@ namespace singularis::planners
             if (stopped)
             {
                 const std::string limit = limitReached();
-            OMPL_INFORM("%s: stopped after %zu charts (%.0f MB)%s%s", getName().c_str(), atlas_->chartCount(),
-                        static_cast<double>(atlas_->memoryBytes()) / kMegabyte, limit.empty() ? "" : " by ", limit.c_str());
+                OMPL_INFORM("%s: stopped after %zu charts (%.0f MB)%s%s", getName().c_str(), atlas_->chartCount(),
+                            static_cast<double>(atlas_->memoryBytes()) / kMegabyte, limit.empty() ? "" : " by ",
+                            limit.c_str());
                 return ompl::base::PlannerStatus::TIMEOUT;
             }
             if (path.empty())
