@@ -166,7 +166,7 @@ namespace singularis::planners
         /** A candidate neighbour i of a new chart j: the hyperplanes that would cut each domain. */
         struct Coordination
         {
-            int chart;
+            int chart = -1;
             Eigen::VectorXd ca, cb;  ///< x_j in chart i's parameters, x_i in chart j's
             bool cutA = false, cutB = false;
             std::size_t memory = 0;  ///< chart i's memoryBytes() before the cuts
