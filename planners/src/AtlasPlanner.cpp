@@ -1,5 +1,6 @@
 #include "singularis/planners/AtlasPlanner.h"
 
+#include <fstream>
 #include <limits>
 #include <map>
 #include <queue>
@@ -24,11 +25,21 @@ namespace singularis::planners
             return *state->as<StateType>();
         }
 
-        /** Half the physical memory (sysconf), in bytes; 0 (no bound) if it cannot be read. */
-        std::size_t halfPhysicalMemory()
+        /** The memory this process may use, in bytes: the physical memory (sysconf), or the
+            control group's limit where one is set and lower (a container's: cgroup v2
+            memory.max, v1 memory.limit_in_bytes); 0 if none can be read. */
+        std::size_t availableMemory()
         {
             const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
-            return pages > 0 && pageSize > 0 ? static_cast<std::size_t>(pages) / 2 * static_cast<std::size_t>(pageSize) : 0;
+            std::size_t bytes = pages > 0 && pageSize > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize) : 0;
+            for (const char *file : {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"})
+            {
+                std::ifstream in(file);
+                unsigned long long limit = 0;
+                if (in >> limit && limit > 0 && (bytes == 0 || limit < bytes))  // "max" reads as no number
+                    bytes = static_cast<std::size_t>(limit);
+            }
+            return bytes;
         }
 
         /** Eq. (5.15). */
@@ -44,7 +55,7 @@ namespace singularis::planners
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = false;
         specs_.multithreaded = false;
-        parameters_.maxMemory = halfPhysicalMemory();
+        parameters_.maxMemory = availableMemory() / 2;
         declareParam<double>("r", this, &AtlasPlanner::setRadius, &AtlasPlanner::getRadius, "0.001:0.01:10.");
         declareParam<double>("epsilon", this, &AtlasPlanner::setEpsilon, &AtlasPlanner::getEpsilon, "0.001:0.01:10.");
         declareParam<double>("alpha", this, &AtlasPlanner::setAlpha, &AtlasPlanner::getAlpha, "0.01:0.01:1.57");

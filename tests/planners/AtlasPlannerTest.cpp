@@ -264,9 +264,11 @@ TEST_F(AtlasPlanner, DeclaresItsParametersByName)
     EXPECT_DOUBLE_EQ(planner->getRadius(), 0.3);
     EXPECT_TRUE(planner->params().setParam("max_charts", "1234"));
     EXPECT_EQ(planner->getMaxCharts(), 1234u);
-    // max_memory: half the physical memory unless set, in MB.
+    // max_memory: half the memory the process may use unless set, in MB (at most half the
+    // physical memory; a container's limit may be lower).
     const double half = static_cast<double>(sysconf(_SC_PHYS_PAGES) / 2) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
-    EXPECT_NEAR(planner->getMaxMemory(), half / (1024.0 * 1024.0), 1.0);
+    EXPECT_LE(planner->getMaxMemory(), half / (1024.0 * 1024.0) + 1.0);
+    EXPECT_GT(planner->getMaxMemory(), 64.0);
     EXPECT_TRUE(planner->params().setParam("max_memory", "64"));
     EXPECT_DOUBLE_EQ(planner->getMaxMemory(), 64.0);
     EXPECT_THROW(planner->setMaxMemory(-1.0), ompl::Exception);

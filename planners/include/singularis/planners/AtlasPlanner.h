@@ -98,8 +98,9 @@ namespace singularis::planners
             return parameters_.maxCharts;
         }
         /** Megabytes the atlas's charts may hold (Atlas::memoryBytes()) before the search stops as
-            at max_charts; 0: no bound. The default is half the machine's physical memory, so that
-            a long 6-D search stops with its atlas instead of being killed for lack of memory. */
+            at max_charts; 0: no bound. The default is half the memory the process may use (the
+            physical memory, or a lower control-group limit), so that a long 6-D search stops with
+            its atlas instead of being killed for lack of memory. */
         void setMaxMemory(double megabytes);
         double getMaxMemory() const
         {
