@@ -41,6 +41,15 @@ namespace
         p.maxMemory = maxMemory;
         return std::make_unique<Atlas>(std::make_shared<Sphere>(), bounds, p);
     }
+
+    /** What Atlas::memoryBytes() should be: every chart's own bytes and its centre in the k-d tree. */
+    std::size_t chartBytes(const Atlas &atlas)
+    {
+        std::size_t bytes = 0;
+        for (std::size_t i = 0; i < atlas.chartCount(); ++i)
+            bytes += atlas.chart(static_cast<int>(i)).memoryBytes() + 3 * sizeof(double);
+        return bytes;
+    }
 }
 
 TEST(Atlas, ChartsHaveOrthonormalTangentBasesAndPsiInvertsPsiInverse)  // (5.6)–(5.8)
@@ -83,15 +92,6 @@ TEST(Atlas, FullAtlasCoversTheWholeSphereWithoutHoles)  // Sect. 5.3, Fig. 5.4
         const Eigen::Vector3d p = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
         EXPECT_GE(atlas->owningChart(p), 0) << p.transpose();
     }
-}
-
-/** What Atlas::memoryBytes() should be: every chart's own bytes and its centre in the k-d tree. */
-std::size_t chartBytes(const Atlas &atlas)
-{
-    std::size_t bytes = 0;
-    for (std::size_t i = 0; i < atlas.chartCount(); ++i)
-        bytes += atlas.chart(static_cast<int>(i)).memoryBytes() + 3 * sizeof(double);
-    return bytes;
 }
 
 TEST(Atlas, TracksTheMemoryOfItsChartsAndStopsAtTheMemoryBound)
