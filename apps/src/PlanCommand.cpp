@@ -356,7 +356,7 @@ namespace singularis::apps
             atlasPlanner->setProgressCallback([atlasPlanner](std::size_t charts, double seconds) {
                 const planners::Atlas *atlas = atlasPlanner->atlas();
                 std::cerr << "plan: " << charts << " charts, " << seconds << " s, "
-                          << std::lround(atlas ? static_cast<double>(atlas->memoryBytes()) / (1024.0 * 1024.0) : 0.0)
+                          << std::lround(atlas ? static_cast<double>(atlas->memoryBytes()) / planners::AtlasPlanner::kMegabyte : 0.0)
                           << " MB\n";
             });
     }

@@ -97,6 +97,8 @@ namespace singularis::planners
         {
             return parameters_.maxCharts;
         }
+        /** The megabyte of max_memory and of the memory reports: 2^20 bytes. */
+        static constexpr double kMegabyte = 1024.0 * 1024.0;
         /** Megabytes the atlas's charts may hold (Atlas::memoryBytes()) before the search stops as
             at max_charts; 0: no bound. The default is half the memory the process may use (the
             physical memory, or a lower control-group limit), so that a long 6-D search stops with
@@ -213,8 +215,6 @@ namespace singularis::planners
         bool validInDomain(const Eigen::VectorXd &x, ompl::base::State *scratch) const;
         void freeDataStates() const;
         double heuristic(const Eigen::VectorXd &x, const Eigen::VectorXd &goal) const;
-
-        static constexpr double kMegabyte = 1024.0 * 1024.0;
 
         bool greedy_;
         AtlasParameters parameters_;
