@@ -1,11 +1,15 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Each test process gets a scratch directory of its own (TEST_TMPDIR, TMPDIR), removed at its end.
+add_library(singularis_test_scratch OBJECT ScratchDirectory.cpp)
+target_link_libraries(singularis_test_scratch PRIVATE GTest::gtest)
+
 # singularis_test(NAME SOURCES... [LIBS libraries...])
 function(singularis_test name)
   cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
   add_executable(${name} ${T_UNPARSED_ARGUMENTS})
-  target_link_libraries(${name} PRIVATE singularis_mechanisms ${T_LIBS} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE singularis_mechanisms ${T_LIBS} singularis_test_scratch GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     SINGULARIS_MODELS_DIR="${PROJECT_SOURCE_DIR}/mechanisms/models"
     SINGULARIS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
