@@ -42,6 +42,10 @@ namespace singularis::planners
             return bytes;
         }
 
+        /** The links of a std::map or std::set node (libstdc++: a colour and three pointers),
+            which precede its value. */
+        constexpr std::size_t kTreeNodeBytes = 4 * sizeof(void *);
+
         /** Eq. (5.15). */
         double euclidean(const Eigen::VectorXd &a, const Eigen::VectorXd &b)
         {
@@ -246,14 +250,25 @@ namespace singularis::planners
             Closed
         };
         using Entry = std::pair<double, int>;
+        using Transition = std::pair<int, int>;
+        using Refined = std::map<Transition, std::vector<Eigen::VectorXd>>;
+        /** H, a binary heap that tells the capacity of its storage. */
+        struct OpenHeap : std::priority_queue<Entry, std::vector<Entry>, std::greater<>>
+        {
+            std::size_t capacity() const
+            {
+                return c.capacity();
+            }
+        };
 
         std::vector<double> G, f;
         std::vector<int> parent;
         std::vector<Mark> mark;
-        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;  // H, a binary heap
+        OpenHeap open;
         /** Transitions refined and checked, with their states (ψ_i(c/2) and the centre of the
-            second chart last). */
-        std::map<std::pair<int, int>, std::vector<Eigen::VectorXd>> refined;
+            second chart last); added by remember(). */
+        Refined refined;
+        std::size_t refinedBytes = 0;  ///< the nodes of `refined` and the states they hold
         /** Set once a transition of a found path failed: from then on the transition into each
             popped chart is refined before the chart is closed. */
         bool checking = false;
@@ -277,6 +292,23 @@ namespace singularis::planners
             }
         }
 
+        /** Keeps the refined states of a transition; returns where they are kept. */
+        Refined::iterator remember(const Transition &transition, std::vector<Eigen::VectorXd> states)
+        {
+            refinedBytes += kTreeNodeBytes + sizeof(Refined::value_type) + states.capacity() * sizeof(Eigen::VectorXd);
+            for (const Eigen::VectorXd &x : states)
+                refinedBytes += static_cast<std::size_t>(x.size()) * sizeof(double);
+            return refined.emplace(transition, std::move(states)).first;
+        }
+
+        /** The bytes of the search's own state: G, f, parents and marks per chart, the open heap's
+            storage, and the refined transitions with their states. */
+        std::size_t memoryBytes() const
+        {
+            return (G.capacity() + f.capacity()) * sizeof(double) + parent.capacity() * sizeof(int) +
+                   mark.capacity() * sizeof(Mark) + open.capacity() * sizeof(Entry) + refinedBytes;
+        }
+
         /** Opens j with cost g through `from` if that improves it. */
         void relax(int j, int from, double g, double h)
         {
@@ -290,6 +322,25 @@ namespace singularis::planners
             }
         }
     };
+
+    std::size_t AtlasPlanner::invalidTransitionBytes() const
+    {
+        return invalidTransitions_.size() * (kTreeNodeBytes + sizeof(std::pair<int, int>));
+    }
+
+    std::size_t AtlasPlanner::searchMemoryBytes(const SearchState &state) const
+    {
+        return state.memoryBytes() + invalidTransitionBytes();
+    }
+
+    bool AtlasPlanner::boundAtlasMemory(std::size_t searchBytes)
+    {
+        const std::size_t bound = parameters_.maxMemory;
+        if (bound == 0)
+            return true;
+        atlas_->setMaxMemory(searchBytes < bound ? bound - searchBytes : 1);
+        return !atlas_->memoryFull();
+    }
 
     bool AtlasPlanner::refineTransition(int a, int b, std::vector<Eigen::VectorXd> &states,
                                         const ompl::base::PlannerTerminationCondition &ptc) const
@@ -324,6 +375,11 @@ namespace singularis::planners
                 report();  // no new charts for a while: transitions are being checked
             if (mark[i] != Mark::Open || fi != state.f[i])
                 continue;  // a stale heap entry
+            if (!boundAtlasMemory(searchMemoryBytes(state)))
+            {
+                stopped = true;  // the search's own state has taken what max_memory leaves
+                return {};
+            }
             if (state.checking && parent[i] >= 0 && !state.refined.count({parent[i], i}))
             {
                 std::vector<Eigen::VectorXd> piece;
@@ -337,7 +393,7 @@ namespace singularis::planners
                     discard(state, parent[i], i, xGoal);
                     continue;
                 }
-                state.refined.emplace(std::make_pair(parent[i], i), std::move(piece));
+                state.remember({parent[i], i}, std::move(piece));
             }
             if (i == goal)
             {
@@ -468,6 +524,7 @@ namespace singularis::planners
             atlas_ = makeAtlas();
             invalidTransitions_.clear();
         }
+        boundAtlasMemory(invalidTransitionBytes());  // what a kept atlas's last search left out
         ompl::base::State *scratch = si_->allocState();
         const bool startOk = acceptable(xs, scratch);
         si_->freeState(scratch);
@@ -523,8 +580,9 @@ namespace singularis::planners
             if (stopped)
             {
                 const std::string limit = limitReached();
-                OMPL_INFORM("%s: stopped after %zu charts (%.0f MB)%s%s", getName().c_str(), atlas_->chartCount(),
-                            static_cast<double>(atlas_->memoryBytes()) / kMegabyte, limit.empty() ? "" : " by ",
+                OMPL_INFORM("%s: stopped after %zu charts (%.0f MB, the search %.0f MB)%s%s", getName().c_str(),
+                            atlas_->chartCount(), static_cast<double>(atlas_->memoryBytes()) / kMegabyte,
+                            static_cast<double>(searchMemoryBytes(*state)) / kMegabyte, limit.empty() ? "" : " by ",
                             limit.c_str());
                 return ompl::base::PlannerStatus::TIMEOUT;
             }
@@ -556,7 +614,7 @@ namespace singularis::planners
                         failed = transition;
                         break;
                     }
-                    known = state->refined.emplace(transition, std::move(piece)).first;
+                    known = state->remember(transition, std::move(piece));
                 }
                 states.insert(states.end(), known->second.begin(), known->second.end());
             }

@@ -227,6 +227,28 @@ TEST_F(AtlasPlanner, StopsAtTheTimeLimitAndTheChartLimitWithTimeout)
     EXPECT_FALSE(planner->noPathProved());
 }
 
+TEST_F(AtlasPlanner, MaxMemoryCountsTheSearchStateWithTheCharts)
+{
+    planners::PlanningProblem problem;
+    auto [context, planner] = bundledProblem<planners::AtlasAStar>("sinusoid-plan", problem);
+    planner->setMaxMemory(0.0);
+    ASSERT_EQ(context.setup->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const std::size_t charts = planner->atlas()->chartCount(), chartBytes = planner->atlas()->memoryBytes();
+    EXPECT_EQ(planner->limitReached(), "");
+
+    // The same search bounded a little above what its charts hold at the end: with its own state
+    // (G, f, parents and marks of every chart, the open heap) it passes the bound by the goal's
+    // pop at the latest, while the charts alone never reach it.
+    const std::size_t bound = chartBytes + 64;
+    context.setup->clear();
+    planner->setMaxMemory(static_cast<double>(bound) / planners::AtlasPlanner::kMegabyte);
+    EXPECT_EQ(context.setup->solve(30.0), ompl::base::PlannerStatus::TIMEOUT);
+    EXPECT_EQ(planner->limitReached(), "max_memory");
+    EXPECT_LE(planner->atlas()->chartCount(), charts);
+    EXPECT_LT(planner->atlas()->memoryBytes(), bound);
+    EXPECT_FALSE(planner->noPathProved());
+}
+
 TEST_F(AtlasPlanner, FullAtlasAnswersLaterQueriesWithoutNewCharts)  // Sect. 5.3.3, "milliseconds"
 {
     planners::PlanningProblem problem;

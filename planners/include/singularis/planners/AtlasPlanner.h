@@ -99,10 +99,13 @@ namespace singularis::planners
         }
         /** The megabyte of max_memory and of the memory reports: 2^20 bytes. */
         static constexpr double kMegabyte = 1024.0 * 1024.0;
-        /** Megabytes the atlas's charts may hold (Atlas::memoryBytes()) before the search stops as
-            at max_charts; 0: no bound. The default is half the memory the process may use (the
-            physical memory, or a lower control-group limit), so that a long 6-D search stops with
-            its atlas instead of being killed for lack of memory. */
+        /** Megabytes the atlas's charts (Atlas::memoryBytes()) and the search's own state (G, f,
+            parents and marks per chart, the open heap, the refined and the invalid transitions)
+            may hold together before the search stops as at max_charts; 0: no bound. The atlas is
+            given what the search leaves (Atlas::setMaxMemory), at each chart popped. The default
+            is half the memory the process may use (the physical memory, or a lower control-group
+            limit), so that a long 6-D search stops with its atlas instead of being killed for
+            lack of memory. */
         void setMaxMemory(double megabytes);
         double getMaxMemory() const
         {
@@ -201,6 +204,13 @@ namespace singularis::planners
             the charts whose best path used it are reopened from their best closed neighbours, the
             others keep their costs (a removed transition cannot lower them). */
         void discard(SearchState &state, int from, int to, const Eigen::VectorXd &xGoal);
+        /** The bytes of the invalid transitions' set, kept across the solves on one atlas. */
+        std::size_t invalidTransitionBytes() const;
+        /** The bytes of the search's own state and of the invalid transitions. */
+        std::size_t searchMemoryBytes(const SearchState &state) const;
+        /** Gives the atlas what max_memory leaves after `searchBytes`; false if its charts already
+            hold that much. */
+        bool boundAtlasMemory(std::size_t searchBytes);
         /** Appends the refined, checked states from the centre of chart a through ψ_a(c/2) to the
             centre of its neighbour b; false if one fails or ptc stops the refinement. */
         bool refineTransition(int a, int b, std::vector<Eigen::VectorXd> &states,
