@@ -224,6 +224,8 @@ namespace singularis::mechanisms
 
     int Formulation::reduceVelocityRows(const Eigen::Ref<const Eigen::VectorXd> &q)
     {
+        if (velocity_.rows == 0)
+            return 0;  // an open chain without outputs: no loop equations to reduce
         const Eigen::MatrixXd L = velocity_.evaluate(q);
         Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(L.transpose());
         qr.setThreshold(1e-9);

@@ -40,6 +40,28 @@ TEST(Cli, CheckWithoutAnAssemblyIsNotOk)
     EXPECT_EQ(r.out.find("status: ok"), std::string::npos) << r.out;
 }
 
+TEST(Cli, AnOpenChainWithoutLoopsOrOutputsIsCheckedAndSolved)
+{
+    // A pendulum: no loop and no output, so the velocity equation L has no row (its rank
+    // reduction used to crash on the empty matrix).
+    const std::string file = testing::TempDir() + "/pendulum.yaml";
+    std::ofstream(file) << "name: pendulum\nkind: planar\nlinks: [ground, arm]\njoints:\n"
+                           "  - {name: A, type: revolute, between: [ground, arm], at: {ground: [0, 0], arm: [0, 0]}, "
+                           "actuated: true}\nseed: {A: 0.5}\n";
+    const CliRun check = runCli("check " + file);
+    EXPECT_EQ(check.status, 0) << check.out << check.err;
+    EXPECT_NE(check.out.find("loops: 0\n"), std::string::npos) << check.out;
+    EXPECT_NE(check.out.find("mobility: 1 "), std::string::npos) << check.out;
+    EXPECT_NE(check.out.find("velocity equation L: 0 x 1"), std::string::npos) << check.out;
+    EXPECT_NE(check.out.find("status: ok"), std::string::npos) << check.out;
+
+    const CliRun solved = runCli("solve-config " + file + " --inputs A=0.3");
+    EXPECT_EQ(solved.status, 0) << solved.out << solved.err;
+    EXPECT_NE(solved.out.find("\"converged\": true"), std::string::npos) << solved.out;
+    EXPECT_NE(solved.out.find("\"arm.c\": 0.95533648912"), std::string::npos) << solved.out;  // cos 0.3
+    EXPECT_NE(solved.out.find("\"arm.s\": 0.29552020666"), std::string::npos) << solved.out;  // sin 0.3
+}
+
 TEST(Cli, CheckPrintsTheThreeRRRNumbers)
 {
     const CliRun r = runCli("check " + singularis::test::modelPath("three-rrr"));
