@@ -28,12 +28,19 @@ namespace singularis::solver
             return std::isinf(v) ? std::copysign(COIN_DBL_MAX, v) : v;
         }
 
+        /** The smallest magnitude of an element of CLP's copy of the matrix: above the zero
+            tolerance of its factorizations (1e-13), which would treat a smaller element of a
+            basis column as 0 while the products with the matrix use it. With 1e-14 that made
+            CoinSimpFactorization return NaNs, and CLP's own assertion ended the process. */
+        constexpr double kElementFloor = 1e-11;
+
         /** CLP drops elements below its small-element threshold, which would shift the positions
-            of the coefficients rewritten in place: keep them away from 0 (a 1e-14 perturbation of
-            CLP's copy only; the bounds are computed from the exact rows). */
+            of the coefficients rewritten in place, and its factorization ignores those below its
+            zero tolerance: keep them at kElementFloor from 0 (a perturbation of CLP's copy only;
+            the bounds are computed from the exact rows, safeBound). */
         double clpElement(double v)
         {
-            return std::abs(v) < 1e-14 ? std::copysign(1e-14, v) : v;
+            return std::abs(v) < kElementFloor ? std::copysign(kElementFloor, v) : v;
         }
 
         double finiteMagnitude(const Interval &x)

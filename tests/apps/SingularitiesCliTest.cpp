@@ -312,6 +312,20 @@ TEST(SingularitiesCli, AFixedAngleSliceHoldsThatAngleOnly)
     EXPECT_NEAR(p[1], std::cos(0.7) + root, 1e-9);
 }
 
+TEST(SingularitiesCli, TheRpmSetOfAnAsymmetricFiveBarIsComputedWithoutACrash)
+{
+    // Its LPs held elements below the zero tolerance of CLP's factorization, which returned NaNs
+    // until CLP's own assertion ended the process (exit 134). A generic five-bar has no RPM
+    // singularity: the search completes with no box.
+    const std::string dir = scratch();
+    const CliRun r = runCli("singularities " + std::string(SINGULARIS_TEST_DATA_DIR) +
+                            "/five-bar-asymmetric.yaml --set RPM --sigma 0.3 --quiet --out " + dir + "/b.json");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto boxes = nlohmann::json::parse(readText(dir + "/b.json"));
+    EXPECT_EQ(boxes["stats"]["complete"], true);
+    EXPECT_EQ(boxes["boxes"].size(), 0u);
+}
+
 TEST(SingularitiesCli, AnOverconstrainedLinkageIsAnInputErrorNotACrash)
 {
     // A planar four-bar written with spatial revolute joints: 29 equations of rank 26. Its LP
