@@ -36,7 +36,7 @@ namespace singularis::apps
             throw UsageError{std::string(e.what()) + "\n" + usage};
         }
 
-        mechanisms::checkMobility(file);
+        const int mobility = mechanisms::checkMobility(file).mobility;
         const mechanisms::Formulation &f = *file.formulation;
         for (const auto *values : {&fixed, &seed})
             for (const auto &kv : *values)
@@ -54,6 +54,11 @@ namespace singularis::apps
         {
             throw UsageError{std::string(e.what()) + "\n" + usage};
         }
+        if (!c.converged && static_cast<int>(fixed.size()) > mobility)
+            throw UsageError{std::to_string(fixed.size()) + " coordinates are given in --inputs for the " +
+                             std::to_string(mobility) + " degree(s) of freedom of " + file.name +
+                             ", and Newton could not satisfy them all: give " + std::to_string(mobility) + " of them\n" +
+                             usage};
         const mechanisms::VelocityAnalysis v = mechanisms::analyseVelocity(f, c.q);
 
         nlohmann::json out;

@@ -127,6 +127,17 @@ TEST(Cli, NamedValuesMayUseTheFilesConstants)
     EXPECT_EQ(nlohmann::json::parse(spaced.out), nlohmann::json::parse(plain.out));
 }
 
+TEST(Cli, MoreInputsThanDegreesOfFreedomThatNewtonCannotMeetAreAUsageError)
+{
+    // The four-bar has one degree of freedom: A and D together are met only where they agree.
+    const CliRun r = runCli("solve-config " + singularis::test::modelPath("four-bar") + " --inputs A=0.5,D=0.3");
+    EXPECT_EQ(r.status, 2) << r.out << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find("2 coordinates are given in --inputs for the 1 degree(s) of freedom of four-bar"),
+              std::string::npos)
+        << r.err;
+}
+
 TEST(Cli, AMechanismCommandOnAHexapodFileSaysWhatItIs)
 {
     const CliRun r = runCli("solve-config " + singularis::test::modelPath("hexacrane-sphere"));
