@@ -13,6 +13,7 @@ add_executable(singularis
   src/DemoCommand.cpp
   src/BenchmarkCommand.cpp
   src/ValidityCommand.cpp
+  src/FileValidity.cpp
   src/Portrait.cpp
   src/PortraitProjection.cpp
   src/PortraitSvg.cpp

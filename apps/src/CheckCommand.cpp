@@ -6,6 +6,7 @@
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FileValidity.h"
 #include "HexapodPlanCommand.h"
 #include "PlanCommand.h"
 #include "singularis/mechanisms/HexapodFile.h"
@@ -103,7 +104,11 @@ namespace singularis::apps
             report = std::move(problem.mobility);
         }
         else
+        {
             report = mechanisms::checkMobility(file);
+            if (file.root["validity"])
+                makeFileValidity(file, {});  // built as `validity` builds them: an InputError at a bad entry
+        }
         const mechanisms::Formulation &f = *file.formulation;
         const auto *joint = dynamic_cast<const mechanisms::JointFormulation *>(&f);
 

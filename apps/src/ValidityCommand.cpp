@@ -1,17 +1,14 @@
 #include <iostream>
 
 #include <boost/program_options.hpp>
-#include <ompl/base/SpaceInformation.h>
 #include <nlohmann/json.hpp>
 
 #include "CommandLine.h"
 #include "Commands.h"
+#include "FileValidity.h"
 #include "OutputFile.h"
 #include "singularis/mechanisms/Kinematics.h"
 #include "singularis/planners/PlanningProblem.h"
-#include "singularis/plugins/ValidityCheckers.h"
-#include "singularis/state_spaces/CSpaceConstraint.h"
-#include "singularis/state_spaces/DomainValidityChecker.h"
 #include "singularis/state_spaces/FclValidityChecker.h"
 
 namespace po = boost::program_options;
@@ -68,12 +65,7 @@ namespace singularis::apps
             return 1;
         }
 
-        const auto constraint = std::make_shared<state_spaces::CSpaceConstraint>(
-            f, std::vector<solver::Expression>{}, f->hasInputs() ? state_spaces::Avoid::Forward : state_spaces::Avoid::Inverse);
-        const auto si = std::make_shared<ompl::base::SpaceInformation>(constraint->createAmbientSpace());
-        const auto checker = plugins::makeValidityChecker(
-            plugins::builtinPlugins(), file, constraint, fixed, si,
-            std::make_shared<state_spaces::DomainValidityChecker>(si, constraint));
+        const auto [constraint, checker] = makeFileValidity(file, fixed);
         const Eigen::VectorXd x = constraint->lift(c.q);
 
         nlohmann::json out;

@@ -68,3 +68,17 @@ TEST(ValidityCli, UnknownCheckerIsRejected)
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("unknown validity checker 'bumpers'"), std::string::npos) << r.err;
 }
+
+TEST(ValidityCli, CheckValidatesTheCheckersOfAFileWithoutAPlanningSection)
+{
+    // The four-bar has no `planning:`; its `validity:` list is still built by `check`, as `validity` builds it.
+    const std::string path = testing::TempDir() + "/four-bar-bumpers.yaml";
+    const std::string text = singularis::test::readText(std::string(SINGULARIS_MODELS_DIR) + "/four-bar.yaml");
+    ASSERT_EQ(text.find("planning:"), std::string::npos);
+    std::ofstream(path) << text << "validity: [bumpers]\n";
+    const auto r = singularis::test::runCli("check " + path);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.err.find("four-bar-bumpers.yaml:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("unknown validity checker 'bumpers'"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out.find("status: ok"), std::string::npos) << r.out;
+}
