@@ -72,17 +72,16 @@ namespace singularis::apps
 
         nlohmann::json json;
         std::vector<Eigen::VectorXd> states;
+        json["status"] = planStatus(status, *planner);
+        const std::string failure = planFailure(status, *planner);
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
-            json["status"] = "solved";
             ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
             if (!ours)
                 path.interpolate();
             for (const ompl::base::State *s : path.getStates())
                 states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
         }
-        else
-            json["status"] = atlasPlanner && atlasPlanner->noPathProved() ? "no_path" : "timeout";
         const bool interrupted = interrupt.load() && json["status"] == "timeout";
         json["planner"] = plannerName;
         json["mechanism"] = problem.file.name;
@@ -142,6 +141,7 @@ namespace singularis::apps
         json["interrupted"] = interrupted;
         const std::string stoppedBy = json["status"] == "timeout" ? stopCause(*planner, interrupted) : std::string();
         json["stopped_by"] = stoppedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(stoppedBy);
+        json["failure"] = failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(failure);
         std::vector<std::pair<std::string, std::string>> outputs{{out, json.dump(2) + "\n"}};
         if (svg)
         {
@@ -163,13 +163,15 @@ namespace singularis::apps
             outputs.emplace_back(*svg, planPlotSvg(picture, plotPlane(picture)));
         }
         writeAllAtomically(outputs);
-        std::cerr << "plan: " << json["status"].get<std::string>() << " in " << json["time_s"].get<double>() << " s, "
-                  << json["charts"].get<std::size_t>() << " charts";
+        std::cerr << "plan: " << json["status"].get<std::string>();
+        if (!failure.empty())
+            std::cerr << " (" << failure << ")";
+        std::cerr << " in " << json["time_s"].get<double>() << " s, " << json["charts"].get<std::size_t>() << " charts";
         if (!stoppedBy.empty())
             std::cerr << " (stopped by " << stoppedBy << ")";
         if (any)
             std::cerr << ", " << states.size() << " states, " << feasible << " verified wrench-feasible";
         std::cerr << "\n";
-        return interrupted ? 130 : json["status"] == "timeout" ? 1 : 0;
+        return interrupted ? 130 : json["status"] == "timeout" || json["status"] == "failed" ? 1 : 0;
     }
 }

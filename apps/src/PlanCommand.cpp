@@ -214,6 +214,7 @@ namespace singularis::apps
         out["solve_time_s"] = report.solveSeconds ? jsonNumber(*report.solveSeconds) : nlohmann::json(nullptr);
         out["interrupted"] = report.interrupted;
         out["stopped_by"] = report.stoppedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.stoppedBy);
+        out["failure"] = report.failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.failure);
         return out;
     }
 
@@ -341,6 +342,41 @@ namespace singularis::apps
         return 0;
     }
 
+    std::string planStatus(ompl::base::PlannerStatus status, const ompl::base::Planner &planner)
+    {
+        using Status = ompl::base::PlannerStatus;
+        const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(&planner);
+        if (status == Status::EXACT_SOLUTION)
+            return "solved";
+        if (atlasPlanner && atlasPlanner->noPathProved())
+            return "no_path";
+        if (status == Status::TIMEOUT || status == Status::APPROXIMATE_SOLUTION)
+            return "timeout";
+        return "failed";
+    }
+
+    std::string planFailure(ompl::base::PlannerStatus status, const ompl::base::Planner &planner)
+    {
+        using Status = ompl::base::PlannerStatus;
+        if (planStatus(status, planner) != "failed")
+            return {};
+        switch (static_cast<Status::StatusType>(status))
+        {
+            case Status::INVALID_START:
+                return "invalid_start";
+            case Status::INVALID_GOAL:
+                return "invalid_goal";
+            case Status::UNRECOGNIZED_GOAL_TYPE:
+                return "unrecognized_goal_type";
+            case Status::ABORT:
+                return "aborted";
+            case Status::CRASH:
+                return "crash";
+            default:
+                return "unknown";
+        }
+    }
+
     std::string stopCause(const ompl::base::Planner &planner, bool interrupted)
     {
         if (interrupted)
@@ -413,15 +449,14 @@ namespace singularis::apps
         report.charts = chartCount(*run.planner, *context.setup);
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
-            report.status = "solved";
             ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
             if (!benchmarking::ownsItsAtlas(registeredPlannerName(plannerName)))
                 path.interpolate();  // OMPL: the dense geodesic, states about delta apart
             for (const ompl::base::State *s : path.getStates())
                 report.states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
         }
-        else
-            report.status = atlasPlanner && atlasPlanner->noPathProved() ? "no_path" : "timeout";
+        report.status = planStatus(status, *run.planner);
+        report.failure = planFailure(status, *run.planner);
         report.interrupted = interrupt && interrupt->load() && report.status == "timeout";
         if (report.status == "timeout")
             report.stoppedBy = stopCause(*run.planner, report.interrupted);
@@ -486,12 +521,15 @@ namespace singularis::apps
         if (vm.count("svg"))
             outputs.emplace_back(vm["svg"].as<std::string>(), planSvg(problem, context, report, run.atlas()));
         writeAllAtomically(outputs);
-        std::cerr << "plan: " << report.status << " in " << report.seconds << " s, " << report.charts << " charts";
+        std::cerr << "plan: " << report.status;
+        if (!report.failure.empty())
+            std::cerr << " (" << report.failure << ")";
+        std::cerr << " in " << report.seconds << " s, " << report.charts << " charts";
         if (!report.stoppedBy.empty())
             std::cerr << " (stopped by " << report.stoppedBy << ")";
         if (!report.states.empty())
             std::cerr << ", " << report.states.size() << " states, length " << json["length"].get<double>();
         std::cerr << "\n";
-        return report.interrupted ? 130 : report.status == "timeout" ? 1 : 0;
+        return report.interrupted ? 130 : report.status == "timeout" || report.status == "failed" ? 1 : 0;
     }
 }

@@ -20,7 +20,7 @@ namespace singularis::apps
     /** What `singularis plan` found. */
     struct PlanReport
     {
-        std::string status;                  ///< solved, no_path or timeout
+        std::string status;                  ///< planStatus(): solved, no_path, timeout or failed
         std::string planner;
         std::vector<Eigen::VectorXd> states; ///< dense path in the ambient space (empty unless solved)
         std::size_t charts = 0;
@@ -29,6 +29,7 @@ namespace singularis::apps
         std::optional<double> solveSeconds;  ///< atlas planners: AtlasPlanner::solveSeconds()
         bool interrupted = false;            ///< stopped by Ctrl-C (status timeout)
         std::string stoppedBy;               ///< of a timeout: stopCause(); empty otherwise
+        std::string failure;                 ///< of a failed run: planFailure(); empty otherwise
     };
 
     /** A finished planner run: its OMPL objects (the atlas planners keep their atlas) and report. */
@@ -42,6 +43,13 @@ namespace singularis::apps
         const planners::Atlas *atlas() const;
     };
 
+    /** path.json's status of a planner's outcome: "solved"; "no_path" (an atlas planner's atlas
+        closed); "timeout" (a limit or Ctrl-C stopped it, also with an OMPL planner's approximate
+        solution); or "failed", the planner having given up for another reason (planFailure()). */
+    std::string planStatus(ompl::base::PlannerStatus status, const ompl::base::Planner &planner);
+    /** Why a run failed: "invalid_start", "invalid_goal", "aborted", "unrecognized_goal_type",
+        "crash" or "unknown"; empty when its status is not "failed". */
+    std::string planFailure(ompl::base::PlannerStatus status, const ompl::base::Planner &planner);
     /** What stopped a run whose status is timeout: "interrupt" (Ctrl-C), an atlas planner's
         limit ("max_charts", "max_memory"), else "time_limit". */
     std::string stopCause(const ompl::base::Planner &planner, bool interrupted);

@@ -499,6 +499,14 @@ namespace singularis::planners
         return status;
     }
 
+    ompl::base::PlannerStatus AtlasPlanner::noChartAt(const char *where, ompl::base::PlannerStatus status) const
+    {
+        OMPL_WARN("%s: no chart at the %s: F_x is not of full rank there, numerically (5.8); the scales of "
+                  "the variables may be too far apart",
+                  getName().c_str(), where);
+        return status;
+    }
+
     ompl::base::PlannerStatus AtlasPlanner::plan(const ompl::base::PlannerTerminationCondition &ptc)
     {
         checkValidity();
@@ -508,7 +516,10 @@ namespace singularis::planners
         pis_.restart();  // every solve() plans from the first start (the atlas may be kept)
         const ompl::base::State *startState = pis_.nextStart();
         if (startState == nullptr)
+        {
+            OMPL_WARN("%s: no start state", getName().c_str());
             return ompl::base::PlannerStatus::INVALID_START;
+        }
         auto *goalRegion = dynamic_cast<ompl::base::GoalSampleableRegion *>(pdef_->getGoal().get());
         if (goalRegion == nullptr || !goalRegion->canSample())
             return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
@@ -529,16 +540,22 @@ namespace singularis::planners
         const bool startOk = acceptable(xs, scratch);
         si_->freeState(scratch);
         if (!startOk)
+        {
+            OMPL_WARN("%s: the start is not on M (|F| above the tolerance), not in D or not valid", getName().c_str());
             return ompl::base::PlannerStatus::INVALID_START;
+        }
         if (!constraint_->isSatisfied(xg) || !atlas_->inDomain(xg))
+        {
+            OMPL_WARN("%s: the goal is not on M (|F| above the tolerance) or not in D", getName().c_str());
             return ompl::base::PlannerStatus::INVALID_GOAL;
+        }
 
         // Algorithm 5.1, lines 1–3: charts at x_s and x_g (lazy), or the full atlas from x_s.
         int startChart = -1, goalChart = -1;
         if (fullAtlas_)
         {
             if (atlas_->chartCount() == 0 && atlas_->addChart(xs) < 0)
-                return ompl::base::PlannerStatus::INVALID_START;
+                return noChartAt("start", ompl::base::PlannerStatus::INVALID_START);
             if (!atlas_->expandAll(ptc))
                 return ompl::base::PlannerStatus::TIMEOUT;
             startChart = atlas_->owningChart(xs);
@@ -548,7 +565,7 @@ namespace singularis::planners
         {
             startChart = atlas_->addChart(xs);
             if (startChart < 0)
-                return ompl::base::PlannerStatus::INVALID_START;
+                return noChartAt("start", ompl::base::PlannerStatus::INVALID_START);
             // A goal inside the start chart's ball, close to its tangent space (5.10), is reached
             // through that chart: a second chart there would only make a detour (none at all if
             // the goal is the start). If that segment cannot be refined, the goal gets its chart.
@@ -558,7 +575,7 @@ namespace singularis::planners
                                    (xg - first.tangentPoint(s)).norm() <= atlas_->parameters().epsilon;
             goalChart = nearStart ? startChart : atlas_->addChart(xg);
             if (goalChart < 0)
-                return ompl::base::PlannerStatus::INVALID_GOAL;
+                return noChartAt("goal", ompl::base::PlannerStatus::INVALID_GOAL);
         }
 
         // One search, resumed after each transition found invalid (discard); the transitions
@@ -629,7 +646,7 @@ namespace singularis::planners
             {
                 goalChart = atlas_->addChart(xg);
                 if (goalChart < 0)
-                    return ompl::base::PlannerStatus::INVALID_GOAL;
+                    return noChartAt("goal", ompl::base::PlannerStatus::INVALID_GOAL);
                 state.reset();
                 continue;
             }

@@ -133,6 +133,7 @@ TEST(PlanCli, DisconnectedQueryReportsNoPathWithExitZero)  // Algorithm 5.1, lin
     const nlohmann::json j = readJson(out);
     EXPECT_EQ(j["status"], "no_path");
     EXPECT_TRUE(j["stopped_by"].is_null());
+    EXPECT_TRUE(j["failure"].is_null());
     EXPECT_TRUE(j["states"].empty());
     EXPECT_GT(j["charts"].get<int>(), 1000);
     // Progress every 1000 charts, the atlas's memory last.
@@ -206,6 +207,7 @@ TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_EQ(readJson(out)["status"], "timeout");
     EXPECT_EQ(readJson(out)["stopped_by"], "time_limit");
+    EXPECT_TRUE(readJson(out)["failure"].is_null());
     EXPECT_NE(r.err.find("(stopped by time_limit)"), std::string::npos) << r.err;
 
     // The path refinement obeys the limit too: a tiny delta made it run on, past any limit.
@@ -507,6 +509,34 @@ TEST(PlanCli, AHexapodStartOrGoalOutsideTheDomainIsToldWhichCoordinate)
         EXPECT_EQ(r.status, 2) << r.err;
         EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     }
+}
+
+TEST(PlanCli, APlannerThatGivesUpFailsAndSaysWhyInsteadOfTimingOut)
+{
+    // The Hexacrane with its forces in micronewtons: the rows of F_x that hold the forces are 1e-6
+    // of the others, its rank test fails at the start and the atlas planner returns INVALID_START
+    // at once. That was reported as a timeout "stopped by time_limit".
+    std::string text = readText(singularis::test::modelPath("hexacrane-sphere"));
+    for (const auto &[from, to] : {std::pair<std::string, std::string>{"force_limits: [0.1, 6.58]",
+                                                                       "force_limits: [0.1e-6, 6.58e-6]"},
+                                   {"\"-0.6*9.81\", 0, 0, 0], shape: 1.0e4", "\"-0.6*9.81e-6\", 0, 0, 0], shape: 1.0e16"},
+                                   {"force_margin: 0.05", "force_margin: 0.05e-6"}})
+    {
+        ASSERT_NE(text.find(from), std::string::npos) << from;
+        text.replace(text.find(from), from.size(), to);
+    }
+    const std::string file = scratch("hexacrane-micronewtons.yaml"), out = scratch("micronewtons.json");
+    std::ofstream(file) << text;
+    const CliRun r = runCli("plan " + file + " --out " + out);
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("no chart at the start"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("plan: failed (invalid_start)"), std::string::npos) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "failed");
+    EXPECT_EQ(j["failure"], "invalid_start");
+    EXPECT_TRUE(j["stopped_by"].is_null());
+    EXPECT_EQ(j["interrupted"], false);
+    EXPECT_TRUE(j["states"].empty());
 }
 
 TEST(PlanCli, HexapodPlanningKeysAreValidated)

@@ -204,6 +204,8 @@ namespace singularis::planners
             the charts whose best path used it are reopened from their best closed neighbours, the
             others keep their costs (a removed transition cannot lower them). */
         void discard(SearchState &state, int from, int to, const Eigen::VectorXd &xGoal);
+        /** Warns that no chart could be made at the start or goal (`where`); returns `status`. */
+        ompl::base::PlannerStatus noChartAt(const char *where, ompl::base::PlannerStatus status) const;
         /** The bytes of the invalid transitions' set, kept across the solves on one atlas. */
         std::size_t invalidTransitionBytes() const;
         /** The bytes of the search's own state and of the invalid transitions. */
