@@ -121,6 +121,69 @@ namespace singularis::planners
             in.fail(node, "the " + what + " pose could not be completed from the pose constraints by Newton: give other "
                           "coordinates or a '" + what + "_seed' closer to it");
         }
+
+        /** OMPL 1.5 also passes the delta of its constrained spaces to
+            setStateValidityCheckingResolution(), a fraction of the extent that must stay below 1:
+            lengths in mm need the cap (the atlas planners refine with their own delta). */
+        constexpr double kOmplDeltaCap = 0.5;
+
+        /** The name of variable i of the formulation (6.13) (WrenchFeasibleConstraint's blocks). */
+        std::string variableName(int i, const HexapodPlanningProblem &p)
+        {
+            using C = state_spaces::WrenchFeasibleConstraint;
+            if (i < C::kDvec)
+                return "the pose coordinate " + kPoseNames[i];
+            if (i >= C::kOmega)
+                return "the pose parameter " + p.pose.parameterNames[static_cast<std::size_t>(i - C::kOmega)];
+            const std::pair<int, const char *> blocks[] = {{C::kT, "the slack t_i of (6.12), leg "},
+                                                           {C::kS, "the slack s_i of (6.11), leg "},
+                                                           {C::kV, "the vector v_i of (6.5), leg "},
+                                                           {C::kF0, "the force f0_i of (6.4), leg "},
+                                                           {C::kG, "the slack g_i of (6.10), leg "},
+                                                           {C::kD, "the length d_i of (6.2), leg "},
+                                                           {C::kDvec, "the leg vector dvec_i of (6.1), leg "}};
+            for (const auto &[start, name] : blocks)
+                if (i >= start)
+                {
+                    const int width = start == C::kV ? 6 : start == C::kDvec ? 3 : 1;
+                    return name + std::to_string((i - start) / width + 1);
+                }
+            return "variable " + std::to_string(i);
+        }
+
+        /** OMPL's constrained spaces take the delta of their walks as a fraction of the ambient
+            extent too (ConstrainedStateSpace::setDelta), which must exceed machine precision:
+            a margin far below its limits (the slacks of (6.10)–(6.12) range up to the inverse of
+            the margins) or a huge range would make OMPL throw a message that names no key. The
+            widest variable range is reported at the key that sets it. */
+        void checkAmbientExtent(const mechanisms::YamlReader &in, const YAML::Node &planning,
+                                const state_spaces::WrenchFeasibleConstraint &probe, const HexapodPlanningProblem &p)
+        {
+            using C = state_spaces::WrenchFeasibleConstraint;
+            const auto space = probe.createAmbientSpace();
+            const double extent = space->getMaximumExtent(), delta = std::min(p.delta, kOmplDeltaCap);
+            if (delta / extent > 1e-12)
+                return;
+            const ompl::base::RealVectorBounds &bounds = space->getBounds();
+            int widest = 0;
+            for (int i = 1; i < static_cast<int>(bounds.low.size()); ++i)
+                if (bounds.high[i] - bounds.low[i] > bounds.high[widest] - bounds.low[widest])
+                    widest = i;
+            std::string key, advice = "the hexapod's limits are too far apart in scale";
+            if (widest < C::kDvec)
+                key = "domain", advice = "give a narrower 'domain'";
+            else if (widest >= C::kG && widest < C::kF0)
+                key = "length_margin", advice = "give a larger 'length_margin'";
+            else if (widest >= C::kS && widest < C::kOmega)
+                key = "force_margin", advice = "give a larger 'force_margin'";
+            else if (widest >= C::kOmega)
+                key = "pose_parameters", advice = "give narrower 'pose_parameters'";
+            std::ostringstream message;
+            message << variableName(widest, p) << " ranges over "
+                    << bounds.high[widest] - bounds.low[widest] << ": the ambient space would span " << extent
+                    << ", over 1e12 times the planners' step delta (" << delta << "); " << advice;
+            in.fail(!key.empty() && planning[key] ? planning[key] : planning, message.str());
+        }
     }
 
     HexapodPlanningProblem::HexapodPlanningProblem()
@@ -340,6 +403,7 @@ namespace singularis::planners
         }
 
         const state_spaces::WrenchFeasibleConstraint probe(h, p.pose, p.domain);
+        checkAmbientExtent(in, planning, probe, p);
         for (const char *what : {"start", "goal"})
         {
             const YAML::Node &node = nodes[what];
@@ -371,11 +435,8 @@ namespace singularis::planners
         c.constraint->project(c.start);
         c.constraint->project(c.goal);
 
-        // OMPL 1.5 also passes delta to setStateValidityCheckingResolution(), a fraction of the
-        // extent that must stay below 1: lengths in mm need the cap (the atlas planners refine with
-        // their own delta).
         c.setup = makeConstrainedSetup(c.constraint->createAmbientSpace(), c.constraint, type, problem,
-                                       std::min(problem.delta, 0.5), c.start, c.goal);
+                                       std::min(problem.delta, kOmplDeltaCap), c.start, c.goal);
         const std::shared_ptr<const state_spaces::WrenchFeasibleConstraint> constraint = c.constraint;
         c.setup->setStateValidityChecker([constraint](const ompl::base::State *s) {
             return constraint->inDomain(*s->as<ompl::base::ConstrainedStateSpace::StateType>());

@@ -539,6 +539,32 @@ TEST(PlanCli, APlannerThatGivesUpFailsAndSaysWhyInsteadOfTimingOut)
     EXPECT_TRUE(j["states"].empty());
 }
 
+TEST(PlanCli, AMarginOrRangeThatOmplsSpaceCannotTakeIsToldAtItsKey)
+{
+    // The slacks of (6.10)-(6.12) range up to the inverse of the margins: with 1e-20 the ambient
+    // extent was beyond what OMPL's delta can be a fraction of, and OMPL's exception, naming no
+    // key, came out as an internal error with exit code 1.
+    const std::string model = readText(singularis::test::modelPath("hexacrane-sphere"));
+    for (const auto &[from, to, expected] :
+         {std::tuple<std::string, std::string, std::string>{"length_margin: 5", "length_margin: 1e-20",
+                                                            ":57:18: the slack g_i of (6.10), leg 1 ranges over"},
+          {"force_margin: 0.05", "force_margin: 1e-50", ":58:17: the slack s_i of (6.11), leg 1 ranges over"}})
+    {
+        std::string text = model;
+        ASSERT_NE(text.find(from), std::string::npos) << from;
+        const std::string file = scratch("hexacrane-margin.yaml");
+        std::ofstream(file) << text.replace(text.find(from), from.size(), to);
+        for (const std::string &command : {"check " + file, "plan " + file + " --out " + scratch("margin.json")})
+        {
+            const CliRun r = runCli(command);
+            EXPECT_EQ(r.status, 2) << r.err;
+            EXPECT_NE(r.err.find(file + expected), std::string::npos) << r.err;
+            EXPECT_NE(r.err.find("give a larger '" + to.substr(0, to.find(':')) + "'"), std::string::npos) << r.err;
+        }
+        EXPECT_FALSE(std::filesystem::exists(scratch("margin.json")));
+    }
+}
+
 TEST(PlanCli, HexapodPlanningKeysAreValidated)
 {
     const std::string bad = scratch("hexacrane-bad.yaml");
