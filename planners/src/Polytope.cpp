@@ -148,7 +148,10 @@ namespace singularis::planners
 
     bool Polytope::cut(const Eigen::Ref<const Eigen::VectorXd> &a, double beta, Workspace &ws)
     {
-        const double tolerance = 1e-10 * std::max(1.0, a.norm() * halfSide_);
+        // Relative to the terms of a·v (|a| |v| ≲ |a| r) and, for a small a, to r² (a chart's
+        // cuts sit at |a|²/2 with |a| ≤ 2r): an absolute floor would swallow the cuts of charts
+        // with r ≲ 1e-5.
+        const double tolerance = 1e-10 * std::max(std::min(1.0, halfSide_ * halfSide_), a.norm() * halfSide_);
         const std::size_t count = vertexCount();
         const int n = dimension_;
         ws.distance.resize(count);

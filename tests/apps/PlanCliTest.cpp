@@ -200,6 +200,20 @@ TEST(PlanCli, APlottedAngleThatWrapsAtPiBreaksThePathInsteadOfCrossingThePlot)
     EXPECT_LT(longest, 100.0);
 }
 
+TEST(PlanCli, TinyChartsDoNotCloseTheAtlasOnTheirOwn)
+{
+    // With r = 1e-5 the cuts of a chart's polytope sit about r²/2 = 5e-11 from its centre, below
+    // the absolute 1e-10 that their tolerance used to have: the atlas closed after 6 charts and
+    // claimed no_path. Now it keeps growing until the time limit.
+    const std::string file = sinusoidVariant("tiny-r", "  r: 0.25\n", "  r: 1.0e-5\n");
+    const std::string out = scratch("tiny-r.json");
+    const CliRun r = runCli("plan " + file + " --time-limit 0.5 --out " + out);
+    EXPECT_EQ(r.status, 1) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "timeout");
+    EXPECT_GT(j["charts"].get<int>(), 1000);
+}
+
 TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
 {
     const std::string out = scratch("timeout.json");
