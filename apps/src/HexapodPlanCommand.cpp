@@ -142,6 +142,7 @@ namespace singularis::apps
         const std::string stoppedBy = json["status"] == "timeout" ? stopCause(*planner, interrupted) : std::string();
         json["stopped_by"] = stoppedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(stoppedBy);
         json["failure"] = failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(failure);
+        json["failed_expansions"] = failedExpansionsJson(atlasPlanner ? atlasPlanner->atlas() : nullptr, json["status"]);
         std::vector<std::pair<std::string, std::string>> outputs{{out, json.dump(2) + "\n"}};
         if (svg)
         {

@@ -377,6 +377,18 @@ namespace singularis::apps
         }
     }
 
+    nlohmann::json failedExpansionsJson(const planners::Atlas *atlas, const std::string &status)
+    {
+        if (atlas == nullptr)
+            return nullptr;
+        const std::size_t failed = atlas->failedExpansionCount();
+        if (status == "no_path" && failed > 0)
+            std::cerr << "plan: note: the atlas closed with " << failed
+                      << " vertices where no chart could be made (the projection, or the tests (5.10) and (5.11), "
+                         "failed down to r/2^k): a path may pass there at another r, epsilon or alpha\n";
+        return failed;
+    }
+
     std::string stopCause(const ompl::base::Planner &planner, bool interrupted)
     {
         if (interrupted)
@@ -516,7 +528,8 @@ namespace singularis::apps
         const PlanReport &report = run.report;
         const planners::PlanningContext &context = run.context;
 
-        const nlohmann::json json = planJson(problem, context, report);
+        nlohmann::json json = planJson(problem, context, report);
+        json["failed_expansions"] = failedExpansionsJson(run.atlas(), report.status);
         std::vector<std::pair<std::string, std::string>> outputs{{vm["out"].as<std::string>(), json.dump(2) + "\n"}};
         if (vm.count("svg"))
             outputs.emplace_back(vm["svg"].as<std::string>(), planSvg(problem, context, report, run.atlas()));

@@ -50,6 +50,9 @@ namespace singularis::apps
     /** Why a run failed: "invalid_start", "invalid_goal", "aborted", "unrecognized_goal_type",
         "crash" or "unknown"; empty when its status is not "failed". */
     std::string planFailure(ompl::base::PlannerStatus status, const ompl::base::Planner &planner);
+    /** The JSON of an atlas's failed expansions (null without an atlas), and, for a no_path
+        whose atlas has some, a note on stderr that the closure holds at this resolution only. */
+    nlohmann::json failedExpansionsJson(const planners::Atlas *atlas, const std::string &status);
     /** What stopped a run whose status is timeout: "interrupt" (Ctrl-C), an atlas planner's
         limit ("max_charts", "max_memory"), else "time_limit". */
     std::string stopCause(const ompl::base::Planner &planner, bool interrupted);

@@ -419,6 +419,8 @@ namespace singularis::planners
             }
             if (accepted)
                 insertChart(x, basis);
+            else
+                ++failedExpansions_;
             // The new neighbour's hyperplane cuts the vertex off; if it did not (or expansion
             // failed), block it so that the chart can close.
             Polytope &domain = charts_[i].domain();

@@ -214,6 +214,30 @@ TEST(PlanCli, TinyChartsDoNotCloseTheAtlasOnTheirOwn)
     EXPECT_GT(j["charts"].get<int>(), 1000);
 }
 
+TEST(PlanCli, ANoPathWhoseAtlasCouldNotExpandSaysSo)
+{
+    // epsilon = 1e-9 fails (5.10) at every step r/2^k: the two query charts close at once. The
+    // closure is no proof that the goal is out of reach, and path.json and stderr say why.
+    const std::string file = sinusoidVariant("tiny-epsilon", "  epsilon: 0.25\n", "  epsilon: 1.0e-9\n");
+    const std::string out = scratch("tiny-epsilon.json");
+    const CliRun r = runCli("plan " + file + " --out " + out);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "no_path");
+    EXPECT_GT(j["failed_expansions"].get<int>(), 0);
+    EXPECT_NE(r.err.find("plan: note: the atlas closed with " + std::to_string(j["failed_expansions"].get<int>()) +
+                         " vertices where no chart could be made"),
+              std::string::npos)
+        << r.err;
+
+    // A closed atlas without them says nothing more (Example 1 across the singularity locus).
+    const std::string closed = scratch("disconnected-note.json");
+    const CliRun d = runCli("plan " + singularis::test::modelPath("three-rrr-disconnected") + " --out " + closed);
+    EXPECT_EQ(readJson(closed)["status"], "no_path");
+    EXPECT_EQ(readJson(closed)["failed_expansions"], 0);
+    EXPECT_EQ(d.err.find("plan: note:"), std::string::npos) << d.err;
+}
+
 TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
 {
     const std::string out = scratch("timeout.json");

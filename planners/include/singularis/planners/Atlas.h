@@ -148,6 +148,13 @@ namespace singularis::planners
 
         /** Number of charts with a blocked vertex (expansion failed there). */
         std::size_t frontierCount() const;
+        /** Exterior vertices where expand() made no chart: ψ, (5.10) or (5.11) failed at every
+            step r/2^k. The atlas closes there as at the border of the component, so a closed
+            atlas with such vertices proves no more than "nothing found at this resolution". */
+        std::size_t failedExpansionCount() const
+        {
+            return failedExpansions_;
+        }
 
     private:
         class CentreIndex;
@@ -214,6 +221,7 @@ namespace singularis::planners
         std::size_t coordinationCount_ = 0;
         std::size_t sharedCuts_ = 0;
         std::size_t memory_ = 0;  ///< memoryBytes()
+        std::size_t failedExpansions_ = 0;  ///< failedExpansionCount()
         std::vector<int> near_;
     };
 }
