@@ -36,7 +36,8 @@ namespace singularis::apps
             throw UsageError{std::string(e.what()) + "\n" + usage};
         }
 
-        const int mobility = mechanisms::checkMobility(file).mobility;
+        const mechanisms::MobilityReport report = mechanisms::checkMobility(file);
+        const int mobility = report.mobility;
         const mechanisms::Formulation &f = *file.formulation;
         for (const auto *values : {&fixed, &seed})
             for (const auto &kv : *values)
@@ -44,6 +45,10 @@ namespace singularis::apps
                     throw UsageError{"'" + kv.first + "' is not a named coordinate of " + file.name + "\n" + usage};
         if (seed.empty())
             seed = file.seed;
+        if (seed.empty() && report.assembled)  // no seed at all: from the assembly that check reports
+            for (const bool outputs : {false, true})
+                for (const auto &[name, value] : f.coordinateValues(report.configuration.q, outputs))
+                    seed[name] = value;
 
         mechanisms::Configuration c;
         try

@@ -130,9 +130,17 @@ namespace singularis::mechanisms
     Configuration findAssembly(const Formulation &formulation, const std::map<std::string, double> &seed,
                                int attempts, unsigned rngSeed)
     {
+        // Without a seed Newton starts from zero coordinates, which for many linkages (a slider-crank,
+        // a four-bar) is a dead centre: an assembly, but forward singular, from which no input can be
+        // followed. The random starts then look for a nonsingular one, kept if none is found.
+        const auto singular = [&](const Configuration &c) {
+            const VelocityAnalysis v = analyseVelocity(formulation, c.q);
+            return seed.empty() && v.hasLy && !(v.sigmaMinLy > 1e-9);
+        };
         Configuration best = solveConfiguration(formulation, {}, seed);
-        if (best.converged)
+        if (best.converged && !singular(best))
             return best;
+        const Configuration singularAssembly = best;
         std::mt19937 rng(rngSeed);
         const auto generators = formulation.generatorCoordinates();
         for (int a = 0; a < attempts; ++a)
@@ -145,12 +153,12 @@ namespace singularis::mechanisms
             const solver::NewtonResult newton = solver::newtonSolve(formulation.system(), c.q);
             c.converged = newton.converged;
             c.residual = newton.residual;
-            if (c.converged)
+            if (c.converged && !singular(c))
                 return c;
-            if (!(c.residual >= best.residual))
+            if (!best.converged && !(c.residual >= best.residual))
                 best = c;
         }
-        return best;
+        return singularAssembly.converged ? singularAssembly : best;
     }
 
     VelocityAnalysis analyseVelocity(const Formulation &formulation, const Eigen::Ref<const Eigen::VectorXd> &q)

@@ -1,5 +1,6 @@
 // End-to-end tests of the `singularis` command line.
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +61,30 @@ TEST(Cli, AnOpenChainWithoutLoopsOrOutputsIsCheckedAndSolved)
     EXPECT_NE(solved.out.find("\"converged\": true"), std::string::npos) << solved.out;
     EXPECT_NE(solved.out.find("\"arm.c\": 0.95533648912"), std::string::npos) << solved.out;  // cos 0.3
     EXPECT_NE(solved.out.find("\"arm.s\": 0.29552020666"), std::string::npos) << solved.out;  // sin 0.3
+}
+
+TEST(Cli, WithoutASeedTheAssemblyIsNotADeadCentre)
+{
+    // A slider-crank (crank 1, rod 3, the slider actuated) with no seed: Newton from zero
+    // coordinates lands on the dead centre A = 0, S = 4, where det(L_y) = 0 and no input can be
+    // followed; the random starts find a nonsingular assembly instead.
+    const std::string file = testing::TempDir() + "/slider-crank.yaml";
+    std::ofstream(file) << "name: slider_crank\nconstants: {r: 1.0, l: 3.0}\nkind: planar\n"
+                           "links: [ground, crank, rod, slider]\njoints:\n"
+                           "  - {name: A, type: revolute, between: [ground, crank], at: {ground: [0, 0], crank: [0, 0]}}\n"
+                           "  - {name: B, type: revolute, between: [crank, rod], at: {crank: [r, 0], rod: [0, 0]}}\n"
+                           "  - {name: C, type: revolute, between: [rod, slider], at: {rod: [l, 0], slider: [0, 0]}}\n"
+                           "  - {name: S, type: prismatic, between: [ground, slider], at: {ground: [0, 0], slider: [0, 0]}, "
+                           "axis: {ground: [1, 0]}, actuated: true}\n";
+    const CliRun check = runCli("check " + file);
+    EXPECT_EQ(check.status, 0) << check.out << check.err;
+    EXPECT_EQ(check.out.find("det(L_y) = 0,"), std::string::npos) << check.out;
+
+    // S = 3.5: cos A = (r² + S² − l²) / (2 r S) = 0.6071.
+    const CliRun solved = runCli("solve-config " + file + " --inputs S=3.5");
+    ASSERT_EQ(solved.status, 0) << solved.out << solved.err;
+    const nlohmann::json j = nlohmann::json::parse(solved.out);
+    EXPECT_NEAR(std::cos(j["coordinates"]["A"].get<double>()), (1.0 + 3.5 * 3.5 - 9.0) / 7.0, 1e-9);
 }
 
 TEST(Cli, CheckPrintsTheThreeRRRNumbers)
