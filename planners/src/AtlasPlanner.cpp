@@ -10,6 +10,7 @@
 #include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Time.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "singularis/state_spaces/SingularityFreeConstraint.h"
@@ -25,9 +26,10 @@ namespace singularis::planners
             return *state->as<StateType>();
         }
 
-        /** The memory this process may use, in bytes: the physical memory (sysconf), or the
-            control group's limit where one is set and lower (a container's: cgroup v2
-            memory.max, v1 memory.limit_in_bytes); 0 if none can be read. */
+        /** The memory this process may use, in bytes: the physical memory (sysconf), or a lower
+            limit where one is set: the control group's (a container's: cgroup v2 memory.max, v1
+            memory.limit_in_bytes) or the process's own address space and data segment
+            (RLIMIT_AS, RLIMIT_DATA: `ulimit -v`, `ulimit -d`); 0 if none can be read. */
         std::size_t availableMemory()
         {
             const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
@@ -38,6 +40,13 @@ namespace singularis::planners
                 unsigned long long limit = 0;
                 if (in >> limit && limit > 0 && (bytes == 0 || limit < bytes))  // "max" reads as no number
                     bytes = static_cast<std::size_t>(limit);
+            }
+            for (const int resource : {RLIMIT_AS, RLIMIT_DATA})
+            {
+                rlimit limit{};
+                if (getrlimit(resource, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+                    (bytes == 0 || limit.rlim_cur < bytes))
+                    bytes = static_cast<std::size_t>(limit.rlim_cur);
             }
             return bytes;
         }

@@ -238,6 +238,31 @@ TEST(PlanCli, ANoPathWhoseAtlasCouldNotExpandSaysSo)
     EXPECT_EQ(d.err.find("plan: note:"), std::string::npos) << d.err;
 }
 
+TEST(PlanCli, TheDefaultMemoryBoundFollowsTheProcesssAddressSpaceLimit)
+{
+#if defined(__SANITIZE_ADDRESS__)
+    GTEST_SKIP() << "AddressSanitizer needs an unlimited address space";
+#endif
+    // Under `ulimit -v` the INRIA hand's A* ran out of address space: std::bad_alloc, an internal
+    // error (exit 1) and no path.json. Half of that limit is now max_memory's default.
+    const std::string out = scratch("ulimit.json");
+    const std::string command = "ulimit -v 400000 && " + std::string(SINGULARIS_CLI) + " plan " +
+                                singularis::test::modelPath("inria-left-hand") +
+                                " --planner atlas_astar --time-limit 60 --out " + out + " 2>&1";
+    FILE *pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    std::array<char, 4096> buffer{};
+    while (std::fgets(buffer.data(), buffer.size(), pipe))
+        output += buffer.data();
+    const int status = pclose(pipe);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << output;
+    const nlohmann::json j = readJson(out);
+    EXPECT_EQ(j["status"], "timeout");
+    EXPECT_EQ(j["stopped_by"], "max_memory");
+    EXPECT_GT(j["charts"].get<int>(), 10);
+}
+
 TEST(PlanCli, TimeLimitGivesTimeoutWithExitOne)
 {
     const std::string out = scratch("timeout.json");

@@ -104,8 +104,8 @@ namespace singularis::planners
             may hold together before the search stops as at max_charts; 0: no bound. The atlas is
             given what the search leaves (Atlas::setMaxMemory), at each chart popped. The default
             is half the memory the process may use (the physical memory, or a lower control-group
-            limit), so that a long 6-D search stops with its atlas instead of being killed for
-            lack of memory. */
+            or RLIMIT_AS / RLIMIT_DATA limit), so that a long 6-D search stops with its atlas
+            instead of being killed for lack of memory. */
         void setMaxMemory(double megabytes);
         double getMaxMemory() const
         {
