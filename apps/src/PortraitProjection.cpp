@@ -50,12 +50,13 @@ namespace singularis::apps
                 axis.variable = system.variableIndex(name);
             if (c < 0 && axis.variable < 0)
             {
-                std::string valid;
+                std::string coordinates, variables;
                 for (const auto &coordinate : formulation.coordinates())
-                    valid += (valid.empty() ? "" : ", ") + coordinate.name;
-                for (std::size_t i = formulation.system().numVariables(); i < system.numVariables(); ++i)
-                    valid += ", " + system.variable(static_cast<int>(i)).name;
-                throw std::invalid_argument("'" + name + "' is neither a named coordinate nor a variable; valid names: " + valid);
+                    coordinates += (coordinates.empty() ? "" : ", ") + coordinate.name;
+                for (std::size_t i = 0; i < system.numVariables(); ++i)
+                    variables += (variables.empty() ? "" : ", ") + system.variable(static_cast<int>(i)).name;
+                throw std::invalid_argument("'" + name + "' is neither a named coordinate nor a variable; valid names: "
+                                            "the named coordinates " + coordinates + ", or the variables " + variables);
             }
             sources_.push_back(axis);
         }
