@@ -214,7 +214,8 @@ TEST(SingularitiesCli, BadFlagsExitWithCode2AndWriteNothing)
         {kSlider + " --set forward --sigma abc" + out, "sigma"},
         {kSlider + " --set forward --sigma 0.1 --plot yA --svg " + dir + "/p.svg" + out, "2 or 3 comma-separated names"},
         {kSlider + " --set forward --sigma 0.1 --plot yA,yB,xC,yA --svg " + dir + "/p.svg" + out, "2 or 3"},
-        {kSlider + " --set forward --sigma 0.1 --plot yA,nope --svg " + dir + "/p.svg" + out, "'nope' is neither"},
+        {kSlider + " --set forward --sigma 0.1 --plot yA,nope --svg " + dir + "/p.svg" + out, "'nope' is neither a named coordinate nor a variable; valid names: the named coordinates yA, yB, xC, "
+         "or the variables yA, yB, xC, lambda1, lambda2"},
         {kSlider + " --set forward --sigma 0.1 --plot yA,yA --svg " + dir + "/p.svg" + out, "--plot names 'yA' twice"},
         {kSlider + " --set forward --sigma 0.1 --plot yA,xC" + out, "--plot needs --svg"},
         {kSlider + " --set forward --sigma 0.1 --svg " + dir + "/p.svg" + out, "--svg needs --plot"},
