@@ -70,7 +70,7 @@ namespace singularis::planners
             if (rank < m)
                 in.fail(where, "the pose constraints ('fixed' and 'pose_equations') are not independent: " +
                                    std::to_string(m) + " equations of rank " + std::to_string(rank) +
-                                   " at the " + what + "; remove the redundant ones");
+                                   " at the " + what + ": some repeat or contradict others; remove them");
         }
 
         /** Newton on (6.14), (6.15) and the given coordinates for u = (pose, ω), from `seed`; the
