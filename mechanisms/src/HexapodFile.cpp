@@ -60,6 +60,18 @@ namespace singularis::mechanisms
             return out;
         }
 
+        /** The pair of leg i in a limits list of six pairs, or the list when one pair holds for all. */
+        YAML::Node limitNode(const YAML::Node &limits, std::size_t i)
+        {
+            return limits.size() == 6 ? limits[i] : limits;
+        }
+
+        /** " (leg i + 1)" for a list of six pairs; "" for one pair. */
+        std::string ofLeg(const YAML::Node &limits, std::size_t i)
+        {
+            return limits.size() == 6 ? " (leg " + std::to_string(i + 1) + ")" : std::string();
+        }
+
         /** E: a positive scalar (E = shape·I) or a symmetric positive-definite 6×6 matrix. `label`
             names the ellipsoid in messages ("wrench" or "contact wrench"). */
         Matrix6d shape(const YamlReader &in, const YAML::Node &node, const std::string &label)
@@ -164,15 +176,16 @@ namespace singularis::mechanisms
         h.platform = anchors(in, in.require(section, "platform_anchors", "'hexapod'"), "platform_anchors");
         const YAML::Node lengthNode = in.require(section, "length_limits", "'hexapod'");
         h.lengthLimits = limits(in, lengthNode, "length_limits");
-        for (const auto &r : h.lengthLimits)
-            if (!(r.lo > 0.0))
-                in.fail(lengthNode, "expected positive leg lengths in 'length_limits'");
+        for (std::size_t i = 0; i < 6; ++i)
+            if (!(h.lengthLimits[i].lo > 0.0))
+                in.fail(limitNode(lengthNode, i), "expected positive leg lengths in 'length_limits'" + ofLeg(lengthNode, i));
         const YAML::Node forceNode = in.require(section, "force_limits", "'hexapod'");
         h.forceLimits = limits(in, forceNode, "force_limits");
         if (h.legs == Hexapod::Legs::Cable)
-            for (const auto &r : h.forceLimits)
-                if (r.lo < 0.0)
-                    in.fail(forceNode, "cables only pull: expected non-negative tensions in 'force_limits'");
+            for (std::size_t i = 0; i < 6; ++i)
+                if (h.forceLimits[i].lo < 0.0)
+                    in.fail(limitNode(forceNode, i),
+                            "cables only pull: expected non-negative tensions in 'force_limits'" + ofLeg(forceNode, i));
         h.wrench = wrench(in, in.require(section, "wrench", "'hexapod'"), "wrench");
         if (const YAML::Node contact = section["contact_wrench"])
         {
