@@ -94,6 +94,7 @@ namespace singularis::planners
             if (m < n)
                 in.fail(node, "the " + what + " does not determine the pose: give " + std::to_string(n - m) +
                                   " more of " + mechanisms::joinNames(p.coordinateNames()));
+            const Eigen::VectorXd seed = u;
             Eigen::VectorXd F(m);
             Eigen::MatrixXd J(m, n);
             for (int iteration = 0; iteration < 50; ++iteration)
@@ -118,6 +119,12 @@ namespace singularis::planners
             }
             if (u.allFinite())
                 requireIndependentPoseConstraints(in, constraints, p, u, what);
+            for (std::size_t k = 0; k < p.pose.equations.size(); ++k)
+                if (!std::isfinite(p.pose.equations[k].evaluate(seed.data())))
+                    in.fail(constraints.IsSequence() && constraints.size() == p.pose.equations.size() ? constraints[k]
+                                                                                                      : constraints,
+                            "pose equation " + std::to_string(k + 1) + " is not finite at the " + what +
+                                "'s seed (a division by zero, or the square root of a negative number?)");
             in.fail(node, "the " + what + " pose could not be completed from the pose constraints by Newton: give other "
                           "coordinates or a '" + what + "_seed' closer to it");
         }

@@ -628,6 +628,21 @@ TEST(PlanCli, AMarginOrRangeThatOmplsSpaceCannotTakeIsToldAtItsKey)
     }
 }
 
+TEST(PlanCli, APoseEquationThatIsNotFiniteIsToldAtTheEquation)
+{
+    // x = 1/0 had Newton fail on the start and the message sent the user to the start's seed.
+    std::string text = readText(singularis::test::modelPath("hexacrane-sphere"));
+    const std::string from = "- x = rs*cos(w1)*sin(w2)";
+    ASSERT_NE(text.find(from), std::string::npos);
+    const std::size_t at = text.find(from);
+    text.replace(at, from.size(), "- x = 1/(w1 - w1)");
+    const std::string file = scratch("hexacrane-infinite.yaml");
+    std::ofstream(file) << text;
+    const CliRun r = runCli("check " + file);
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(file + ":48:7: pose equation 1 is not finite at the start's seed"), std::string::npos) << r.err;
+}
+
 TEST(PlanCli, HexapodPlanningKeysAreValidated)
 {
     const std::string bad = scratch("hexacrane-bad.yaml");
