@@ -32,7 +32,9 @@ namespace singularis::mechanisms
                                      const solver::NewtonOptions &options = {});
 
     /** An assembled configuration: from the seed if it converges, otherwise from up to `attempts`
-        random guesses drawn deterministically from `rngSeed`. */
+        random guesses drawn deterministically from `rngSeed`. With an empty seed, an assembly
+        where L_y is singular (σ_min ≤ 1e-9, e.g. a dead centre reached from zero coordinates)
+        is kept only if no random guess gives a nonsingular one. */
     Configuration findAssembly(const Formulation &formulation, const std::map<std::string, double> &seed,
                                int attempts = 200, unsigned rngSeed = 1);
 
