@@ -164,15 +164,10 @@ namespace singularis::apps
             outputs.emplace_back(*svg, planPlotSvg(picture, plotPlane(picture)));
         }
         writeAllAtomically(outputs);
-        std::cerr << "plan: " << json["status"].get<std::string>();
-        if (!failure.empty())
-            std::cerr << " (" << failure << ")";
-        std::cerr << " in " << json["time_s"].get<double>() << " s, " << json["charts"].get<std::size_t>() << " charts";
-        if (!stoppedBy.empty())
-            std::cerr << " (stopped by " << stoppedBy << ")";
+        std::cerr << planSummary(json["status"], failure, json["time_s"], json["charts"], stoppedBy);
         if (any)
             std::cerr << ", " << states.size() << " states, " << feasible << " verified wrench-feasible";
         std::cerr << "\n";
-        return interrupted ? 130 : json["status"] == "timeout" || json["status"] == "failed" ? 1 : 0;
+        return planExitCode(json["status"], interrupted);
     }
 }

@@ -389,6 +389,24 @@ namespace singularis::apps
         return failed;
     }
 
+    std::string planSummary(const std::string &status, const std::string &failure, double seconds,
+                            std::size_t charts, const std::string &stoppedBy)
+    {
+        std::ostringstream line;
+        line << "plan: " << status;
+        if (!failure.empty())
+            line << " (" << failure << ")";
+        line << " in " << seconds << " s, " << charts << " charts";
+        if (!stoppedBy.empty())
+            line << " (stopped by " << stoppedBy << ")";
+        return line.str();
+    }
+
+    int planExitCode(const std::string &status, bool interrupted)
+    {
+        return interrupted ? 130 : status == "timeout" || status == "failed" ? 1 : 0;
+    }
+
     std::string stopCause(const ompl::base::Planner &planner, bool interrupted)
     {
         if (interrupted)
@@ -534,15 +552,10 @@ namespace singularis::apps
         if (vm.count("svg"))
             outputs.emplace_back(vm["svg"].as<std::string>(), planSvg(problem, context, report, run.atlas()));
         writeAllAtomically(outputs);
-        std::cerr << "plan: " << report.status;
-        if (!report.failure.empty())
-            std::cerr << " (" << report.failure << ")";
-        std::cerr << " in " << report.seconds << " s, " << report.charts << " charts";
-        if (!report.stoppedBy.empty())
-            std::cerr << " (stopped by " << report.stoppedBy << ")";
+        std::cerr << planSummary(report.status, report.failure, report.seconds, report.charts, report.stoppedBy);
         if (!report.states.empty())
             std::cerr << ", " << report.states.size() << " states, length " << json["length"].get<double>();
         std::cerr << "\n";
-        return report.interrupted ? 130 : report.status == "timeout" || report.status == "failed" ? 1 : 0;
+        return planExitCode(report.status, report.interrupted);
     }
 }

@@ -53,6 +53,12 @@ namespace singularis::apps
     /** The JSON of an atlas's failed expansions (null without an atlas), and, for a no_path
         whose atlas has some, a note on stderr that the closure holds at this resolution only. */
     nlohmann::json failedExpansionsJson(const planners::Atlas *atlas, const std::string &status);
+    /** The head of `plan`'s last stderr line, for both problem kinds: "plan: STATUS [(failure)] in
+        T s, N charts [(stopped by X)]". */
+    std::string planSummary(const std::string &status, const std::string &failure, double seconds,
+                            std::size_t charts, const std::string &stoppedBy);
+    /** `plan`'s exit code: 130 after Ctrl-C, 1 for timeout and failed, 0 for solved and no_path. */
+    int planExitCode(const std::string &status, bool interrupted);
     /** What stopped a run whose status is timeout: "interrupt" (Ctrl-C), an atlas planner's
         limit ("max_charts", "max_memory"), else "time_limit". */
     std::string stopCause(const ompl::base::Planner &planner, bool interrupted);
