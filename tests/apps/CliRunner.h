@@ -29,12 +29,10 @@ namespace singularis::test
         return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     }
 
-    /** Runs `singularis ARGUMENTS` (SINGULARIS_CLI) through the shell; stderr goes to a file of this
-        process, since ctest runs the tests of one file in parallel processes. */
-    inline CliRun runCli(const std::string &arguments)
+    /** Runs a shell command line; its stdout is `out`, its exit status `status` (−1 if it did not
+        exit). */
+    inline CliRun runShell(const std::string &command)
     {
-        const std::string errFile = testing::TempDir() + "/singularis_cli_stderr_" + std::to_string(getpid()) + ".txt";
-        const std::string command = std::string(SINGULARIS_CLI) + " " + arguments + " 2>" + errFile;
         CliRun r{-1, {}, {}};
         FILE *pipe = popen(command.c_str(), "r");
         if (!pipe)
@@ -44,6 +42,15 @@ namespace singularis::test
             r.out += buffer.data();
         const int status = pclose(pipe);
         r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return r;
+    }
+
+    /** Runs `singularis ARGUMENTS` (SINGULARIS_CLI) through the shell; stderr goes to a file of this
+        process, since ctest runs the tests of one file in parallel processes. */
+    inline CliRun runCli(const std::string &arguments)
+    {
+        const std::string errFile = testing::TempDir() + "/singularis_cli_stderr_" + std::to_string(getpid()) + ".txt";
+        CliRun r = runShell(std::string(SINGULARIS_CLI) + " " + arguments + " 2>" + errFile);
         r.err = readText(errFile);
         return r;
     }

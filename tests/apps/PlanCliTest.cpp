@@ -249,14 +249,8 @@ TEST(PlanCli, TheDefaultMemoryBoundFollowsTheProcesssAddressSpaceLimit)
     const std::string command = "ulimit -v 400000 && " + std::string(SINGULARIS_CLI) + " plan " +
                                 singularis::test::modelPath("inria-left-hand") +
                                 " --planner atlas_astar --time-limit 60 --out " + out + " 2>&1";
-    FILE *pipe = popen(command.c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string output;
-    std::array<char, 4096> buffer{};
-    while (std::fgets(buffer.data(), buffer.size(), pipe))
-        output += buffer.data();
-    const int status = pclose(pipe);
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << output;
+    const CliRun r = singularis::test::runShell(command);
+    EXPECT_EQ(r.status, 1) << r.out;
     const nlohmann::json j = readJson(out);
     EXPECT_EQ(j["status"], "timeout");
     EXPECT_EQ(j["stopped_by"], "max_memory");
