@@ -6,6 +6,8 @@
 #include <set>
 #include <sstream>
 
+#include <boost/algorithm/string/classification.hpp>
+#include <boost/algorithm/string/split.hpp>
 #include <boost/algorithm/string/trim.hpp>
 
 #include "singularis/mechanisms/EquationFormulation.h"
@@ -331,11 +333,15 @@ namespace singularis::mechanisms
             return std::nullopt;
         };
         std::map<std::string, double> values;
-        std::stringstream items(text);
-        std::string item;
-        while (std::getline(items, item, ','))
+        if (boost::algorithm::trim_copy(text).empty())
+            return values;
+        std::vector<std::string> items;  // an empty item, also after a last ',', is an error
+        boost::algorithm::split(items, text, boost::algorithm::is_any_of(","));
+        for (const std::string &item : items)
         {
             const auto eq = item.find('=');
+            if (item.find_first_not_of(" \t") == std::string::npos)
+                throw std::invalid_argument("expected name=value, got an empty item in '" + text + "'");
             if (eq == std::string::npos || eq == 0)
                 throw std::invalid_argument("expected name=value, got '" + item + "'");
             const std::string name = boost::algorithm::trim_copy(item.substr(0, eq));  // spaces around it are not part of it

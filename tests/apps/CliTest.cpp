@@ -186,6 +186,13 @@ TEST(Cli, BadCommandLinesExitWithCode2)
     const CliRun r = runCli("solve-config " + singularis::test::modelPath("three-slider") + " --inputs yA");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("expected name=value"), std::string::npos) << r.err;
+    for (const std::string inputs : {"yA=0.5,", "yA=0.5,,xC=0.1", ",yA=0.5"})  // an empty item anywhere
+    {
+        const CliRun empty = runCli("solve-config " + singularis::test::modelPath("three-slider") + " --inputs " + inputs);
+        EXPECT_EQ(empty.status, 2) << inputs;
+        EXPECT_NE(empty.err.find("expected name=value, got an empty item in '" + inputs + "'"), std::string::npos)
+            << empty.err;
+    }
     const CliRun unknown = runCli("solve-config " + singularis::test::modelPath("three-slider") + " --inputs qq=1");
     EXPECT_EQ(unknown.status, 2);
     EXPECT_NE(unknown.err.find("'qq' is not a named coordinate"), std::string::npos) << unknown.err;
