@@ -307,11 +307,14 @@ namespace singularis::mechanisms
                                   const std::map<std::string, int> &variables, const std::string &what,
                                   bool equation) const
     {
+        std::map<std::string, YAML::Node>::const_iterator laterSymbol = laterConstants_.end();  // the parser's unknown symbol
         const solver::SymbolResolver resolve = [&](const std::string &symbol) -> std::optional<solver::Expression> {
             if (const auto v = variables.find(symbol); v != variables.end())
                 return solver::Expression::variable(v->second);
             if (const auto c = constants_.find(symbol); c != constants_.end())
                 return solver::Expression(c->second);
+            if (const auto later = laterConstants_.find(symbol); later != laterConstants_.end())
+                laterSymbol = later;
             return std::nullopt;
         };
         try
@@ -321,7 +324,12 @@ namespace singularis::mechanisms
         catch (const solver::ExpressionError &e)
         {
             const bool quoted = node.Tag() == "!";
-            fail(node, "in " + what + " '" + text + "': " + e.what(), static_cast<int>(e.column()) + (quoted ? 1 : 0));
+            const std::string later =
+                laterSymbol == laterConstants_.end()
+                    ? ""
+                    : ": it is defined later, at line " + std::to_string(laterSymbol->second.Mark().line + 1) +
+                          ", and a constant may use only the constants above it";
+            fail(node, "in " + what + " '" + text + "': " + e.what() + later, static_cast<int>(e.column()) + (quoted ? 1 : 0));
         }
     }
 
@@ -359,10 +367,14 @@ namespace singularis::mechanisms
             return;
         map(node, "'constants'");
         for (const auto &kv : node)
+            if (kv.first.IsScalar() && !laterConstants_.count(kv.first.Scalar()))
+                laterConstants_.emplace(kv.first.Scalar(), kv.first);
+        for (const auto &kv : node)
         {
             const std::string name = identifier(kv.first, "a constant name");
             if (constants_.count(name))
                 fail(kv.first, "constant '" + name + "' is defined twice");
+            laterConstants_.erase(name);
             constants_[name] = number(kv.second, "constant '" + name + "'");
         }
     }

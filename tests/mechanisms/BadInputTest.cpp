@@ -31,6 +31,7 @@ namespace
         {"zero-axis.yaml", "non-zero vector"},
         {"empty-range.yaml", "non-empty range"},
         {"unknown-symbol.yaml", "unknown symbol"},
+        {"later-constant.yaml", "unknown symbol 'L2': it is defined later, at line 7, and a constant may use only the constants above it", 6, 10},
         {"expression-syntax.yaml", "expected"},
         {"missing-name.yaml", "needs the key 'name'"},
         {"duplicate-key.yaml", "is given twice"},

@@ -58,7 +58,8 @@ namespace singularis::mechanisms
         /** [lo, hi] with lo < hi. */
         solver::Interval range(const YAML::Node &node, const std::string &what) const;
 
-        /** Reads a `constants:` map (each may use the constants before it). */
+        /** Reads a `constants:` map (each may use the constants before it; using a later one is an
+            error that says so). */
         void readConstants(const YAML::Node &node);
         const std::map<std::string, double> &constants() const
         {
@@ -72,5 +73,7 @@ namespace singularis::mechanisms
     private:
         std::string file_;
         std::map<std::string, double> constants_;
+        /** While readConstants runs: the constants below the one being read, by name. */
+        std::map<std::string, YAML::Node> laterConstants_;
     };
 }
