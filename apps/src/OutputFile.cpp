@@ -83,13 +83,27 @@ namespace singularis::apps
             throw UsageError{"cannot create the folder '" + path + "'" + (status ? ": " + status.message() : "")};
     }
 
-    void checkOutputs(const std::vector<std::string> &paths)
+    namespace
+    {
+        bool sameFile(const std::string &a, const std::string &b)
+        {
+            std::error_code status;
+            if (std::filesystem::equivalent(a, b, status))  // also through links
+                return true;
+            return std::filesystem::weakly_canonical(a) == std::filesystem::weakly_canonical(b);
+        }
+    }
+
+    void checkOutputs(const std::vector<std::string> &paths, const std::vector<std::string> &inputs)
     {
         for (std::size_t i = 0; i < paths.size(); ++i)
         {
+            for (const std::string &input : inputs)
+                if (sameFile(paths[i], input))
+                    throw UsageError{"the output '" + paths[i] + "' is the input file '" + input + "': it would be overwritten"};
             checkWritable(paths[i]);
             for (std::size_t j = 0; j < i; ++j)
-                if (std::filesystem::weakly_canonical(paths[i]) == std::filesystem::weakly_canonical(paths[j]))
+                if (sameFile(paths[i], paths[j]))
                     throw UsageError{"the output files must differ, but '" + paths[i] + "' is given twice"};
         }
     }

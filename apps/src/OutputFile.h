@@ -24,8 +24,9 @@ namespace singularis::apps
         "cannot create the folder ..." when it cannot. */
     void createFolder(const std::string &path);
 
-    /** checkWritable() for each of a run's outputs, which must also be different files. */
-    void checkOutputs(const std::vector<std::string> &paths);
+    /** checkWritable() for each of a run's outputs, which must also be different files, and none
+        of them one of the run's `inputs`. */
+    void checkOutputs(const std::vector<std::string> &paths, const std::vector<std::string> &inputs);
 
     /** A JSON number, or null when `v` is not finite (JSON has no NaN or infinity). */
     nlohmann::json jsonNumber(double v);

@@ -510,7 +510,7 @@ namespace singularis::apps
         std::vector<std::string> targets{vm["out"].as<std::string>()};  // checked before planning, not after
         if (vm.count("svg"))
             targets.push_back(vm["svg"].as<std::string>());
-        checkOutputs(targets);
+        checkOutputs(targets, {vm["file"].as<std::string>()});
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         ompl::RNG::setSeed(vm["seed"].as<unsigned>());  // before any planner draws a number
         if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))

@@ -225,7 +225,7 @@ namespace singularis::apps
                 targets.push_back(vm.count("html") ? vm["html"].as<std::string>()
                                                    : std::filesystem::path(vm["svg"].as<std::string>()).replace_extension(".html").string());
         }
-        checkOutputs(targets);
+        checkOutputs(targets, {vm["file"].as<std::string>()});
 
         const mechanisms::MechanismFile file = mechanisms::loadMechanismFile(vm["file"].as<std::string>());
         try  // after the file: the values may use its constants

@@ -52,6 +52,7 @@ namespace singularis::apps
             "resolution", po::value<int>()->default_value(200), "cells per axis")(
             "svg", po::value<std::string>()->required(), "output");
         const po::variables_map vm = parseCommandLine(args, options, "file", usage);
+        checkOutputs({vm["svg"].as<std::string>()}, {vm["file"].as<std::string>()});
         // Loaded first: the values of --range and --fix may use the file's constants.
         const mechanisms::HexapodFile file = mechanisms::loadHexapodFile(vm["file"].as<std::string>());
         std::vector<int> axes;

@@ -757,6 +757,37 @@ TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
     EXPECT_NEAR(j["states"].back()["sigma"].get<double>(), -3.0, 1e-6);
 }
 
+TEST(PlanCli, AnOutputThatIsTheInputFileIsRefusedAndTheFileKept)
+{
+    // `--out model.yaml` overwrote the model with the results.
+    const std::string slider = scratch("slider-copy.yaml"), problem = scratch("sinusoid-copy.yaml"),
+                      hexapod = scratch("hexacrane-copy.yaml");
+    const std::string sliderText = readText(singularis::test::modelPath("three-slider")),
+                      problemText = readText(singularis::test::modelPath("sinusoid-plan")),
+                      hexapodText = readText(singularis::test::modelPath("hexacrane-sphere"));
+    std::ofstream(slider) << sliderText;
+    std::ofstream(problem) << problemText;
+    std::ofstream(hexapod) << hexapodText;
+    const std::string link = scratch("slider-link.json");
+    std::filesystem::remove(link);
+    std::filesystem::create_symlink(slider, link);
+    for (const auto &[command, input] :
+         {std::pair<std::string, std::string>{"singularities " + slider + " --set forward --sigma 0.1 --out " + slider, slider},
+          {"singularities " + slider + " --set forward --sigma 0.1 --out " + scratch("b.json") + " --points " + link, link},
+          {"plan " + problem + " --out " + problem, problem},
+          {"plan " + problem + " --out " + scratch("p.json") + " --svg " + problem, problem},
+          {"wrench-slice " + hexapod + " --axes x,z --range -300:300,150:550 --fix y=0,phi=0,theta=0.35,sigma=0 --svg " + hexapod,
+           hexapod}})
+    {
+        const CliRun r = runCli(command);
+        EXPECT_EQ(r.status, 2) << command << "\n" << r.err;
+        EXPECT_NE(r.err.find("the output '" + input + "' is the input file"), std::string::npos) << r.err;
+    }
+    EXPECT_EQ(readText(slider), sliderText);
+    EXPECT_EQ(readText(problem), problemText);
+    EXPECT_EQ(readText(hexapod), hexapodText);
+}
+
 TEST(PlanCli, WrenchSliceMapsTheThreeRegions)  // Fig. 6.7
 {
     const std::string svg = scratch("slice.svg");
