@@ -153,6 +153,9 @@ namespace singularis::apps
             if (velocity.hasLz)
                 std::cout << ", det(L_z) = " << velocity.detLz << ", sigma_min(L_z) = " << velocity.sigmaMinLz;
             std::cout << "\n";
+            if (report.assemblyRank < report.genericRank)
+                std::cout << "note: the assembly is a singularity of the C-space: rank Phi_q is " << report.assemblyRank
+                          << " there and " << report.genericRank << " at assemblies near it (the mobility is taken there)\n";
         }
         else
         {

@@ -202,8 +202,32 @@ namespace singularis::mechanisms
         {
             Eigen::MatrixXd J;
             system.denseJacobian(r.configuration.q, J);
-            r.mobility = r.variables - numericalRank(J);
-            r.removedVelocityRows = formulation.reduceVelocityRows(r.configuration.q);
+            r.assemblyRank = r.genericRank = numericalRank(J);
+            Eigen::VectorXd regular = r.configuration.q;
+            if (r.assemblyRank < r.equations)
+            {
+                // Dependent equations, or an assembly where C is singular (a bifurcation such as a
+                // parallelogram's flattened pose): the rank of Φ_q there is below its rank on C
+                // around it. The rank is taken at nearby assemblies too, and the highest kept.
+                std::mt19937 rng(7);
+                const double step = 1e-4 * std::max(1.0, r.configuration.q.cwiseAbs().maxCoeff());
+                for (int k = 0; k < 4; ++k)
+                {
+                    Eigen::VectorXd q = r.configuration.q;
+                    for (Eigen::Index i = 0; i < q.size(); ++i)
+                        q[i] += std::uniform_real_distribution<double>(-step, step)(rng);
+                    if (!solver::newtonSolve(system, q).converged)
+                        continue;
+                    system.denseJacobian(q, J);
+                    if (const int rank = numericalRank(J); rank > r.genericRank)
+                    {
+                        r.genericRank = rank;
+                        regular = q;
+                    }
+                }
+            }
+            r.mobility = r.variables - r.genericRank;
+            r.removedVelocityRows = formulation.reduceVelocityRows(regular);
         }
         r.velocityRows = formulation.velocity().rows;
         r.velocityCols = formulation.velocity().cols;

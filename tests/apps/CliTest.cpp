@@ -170,6 +170,25 @@ TEST(Cli, AMechanismCommandOnAHexapodFileSaysWhatItIs)
     EXPECT_NE(r.err.find("hexacrane-sphere.yaml:24:1: this is a hexapod file"), std::string::npos) << r.err;
 }
 
+TEST(Cli, ASeedAtASingularityOfTheCSpaceGivesTheMobilityAroundIt)
+{
+    // At (0, 0, 1) rank Phi_q is 1: the file was refused as "mobility 2 ... under-actuated".
+    const std::string file = std::string(SINGULARIS_TEST_DATA_DIR) + "/three-slider-bifurcation-seed.yaml";
+    const CliRun r = runCli("check " + file);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("mobility: 1\n"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("rank Phi_q is 1 there and 2 at assemblies near it"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("velocity equation L: 2 x 3"), std::string::npos) << r.out;
+    // singularities accepts it too: the six singular configurations of the bundled file.
+    const std::string out = (std::filesystem::path(testing::TempDir()) / ("bifurcation-seed-" + std::to_string(getpid()) + ".json")).string();
+    const CliRun s = runCli("singularities " + file + " --set forward --sigma 0.05 --quiet --out " + out + " --points " +
+                            out + ".points");
+    ASSERT_EQ(s.status, 0) << s.err;
+    EXPECT_EQ(nlohmann::json::parse(singularis::test::readText(out + ".points"))["points"].size(), 6u);
+    // The bundled file, seeded off the crossing, has no such note.
+    EXPECT_EQ(runCli("check " + singularis::test::modelPath("three-slider")).out.find("note:"), std::string::npos);
+}
+
 TEST(Cli, SolveConfigReportsUnreachableInputs)
 {
     // |y_A| > L1: no assembly.

@@ -58,9 +58,12 @@ namespace singularis::mechanisms
     {
         int equations = 0;
         int variables = 0;
-        int mobility = 0;        ///< n = variables − rank Φ_q at `configuration` (or − equations)
+        int mobility = 0;        ///< n = variables − genericRank (or − equations when not assembled)
         bool assembled = false;  ///< a configuration on C was found
         Configuration configuration;
+        int assemblyRank = 0;    ///< rank Φ_q at `configuration`
+        int genericRank = 0;     ///< the highest rank Φ_q at `configuration` and at assemblies near it
+                                 ///< (above assemblyRank when `configuration` is a singularity of C)
         int inputs = 0;
         int outputDimension = 0;
         int velocityRows = 0;
@@ -70,6 +73,8 @@ namespace singularis::mechanisms
     };
 
     /** Finds a regular assembled configuration, measures the mobility there and checks it against the
-        inputs and outputs; trims dependent rows of L (Formulation::reduceVelocityRows). */
+        inputs and outputs; trims dependent rows of L (Formulation::reduceVelocityRows). When Φ_q
+        has dependent rows there, the rank is also taken at a few assemblies nearby, so that a seed
+        at a singularity of C (where branches of C meet) gives the mobility of C around it. */
     MobilityReport analyseMobility(Formulation &formulation, const std::map<std::string, double> &seed);
 }
