@@ -9,6 +9,12 @@ description: >
   0, 0, 0) in the frame at P with the axes of F1 (frame: com), E = diag(0.01, 0.01, 0.01, 1, 1, 1)
   (forces of 10 N and moments of 1 N m about w0). The query: from the home pose (0, 0, 0.55), R = I
   to (0.05, -0.04, 0.6) tilted by 0.2 rad about the axis at azimuth 0.5 rad, torsion 0.15 rad.
+  The book's continuation parameters are lost too. CHOSEN: r = 10, epsilon = 5 (in the ambient
+  units, where the force variables in N dominate: the path's ambient length is about 41, so about
+  four chart radii), delta = 1 for a dense path. A* fills the 6-D region where G + H stays under the
+  optimum, some (L/r)^6 charts: with r = 2, epsilon = 1 (this file until 2026-12-24) it ran out of
+  memory after 13 604 charts and 361 s, with r = 4, 6, 8 it took 2508, 958 and 471 charts
+  (docs/planning.md, Sect. 6).
 constants:
   ra: 0.2
   rb: 0.1
@@ -47,7 +53,7 @@ planning:
   length_margin: 0.003
   force_margin: 3
   planner: atlas_gbf
-  r: 2
-  epsilon: 1
+  r: 10
+  epsilon: 5
   delta: 1
   time_limit: 60

@@ -35,6 +35,23 @@ namespace
         return (dir / name).string();
     }
 
+    /** A copy of the INRIA hand with small charts (r = 2, epsilon = 1; the file has 10 and 5),
+        whose 6-D A* grows for minutes, and `extra` lines after its time limit. */
+    std::string inriaWithSmallCharts(const std::string &name, const std::string &extra = "")
+    {
+        std::string text = readText(singularis::test::modelPath("inria-left-hand"));
+        for (const auto &[from, to] : {std::pair<std::string, std::string>{"  r: 10\n  epsilon: 5\n", "  r: 2\n  epsilon: 1\n"},
+                                       {"  time_limit: 60\n", "  time_limit: 60\n" + extra}})
+        {
+            EXPECT_NE(text.find(from), std::string::npos) << from;
+            if (text.find(from) != std::string::npos)
+                text.replace(text.find(from), from.size(), to);
+        }
+        const std::string file = scratch(name);
+        std::ofstream(file) << text;
+        return file;
+    }
+
     nlohmann::json readJson(const std::string &path)
     {
         std::ifstream in(path);
@@ -247,7 +264,7 @@ TEST(PlanCli, TheDefaultMemoryBoundFollowsTheProcesssAddressSpaceLimit)
     // error (exit 1) and no path.json. Half of that limit is now max_memory's default.
     const std::string out = scratch("ulimit.json");
     const std::string command = "ulimit -v 400000 && " + std::string(SINGULARIS_CLI) + " plan " +
-                                singularis::test::modelPath("inria-left-hand") +
+                                inriaWithSmallCharts("inria-ulimit.yaml") +
                                 " --planner atlas_astar --time-limit 60 --out " + out + " 2>&1";
     const CliRun r = singularis::test::runShell(command);
     EXPECT_EQ(r.status, 1) << r.out;
@@ -298,11 +315,7 @@ TEST(PlanCli, TheAtlasLimitThatStoppedThePlannerIsNamed)
     EXPECT_NE(m.err.find("(stopped by max_memory)"), std::string::npos) << m.err;
 
     // A hexapod's 6-D charts: 10 MB hold a few dozen of the INRIA hand's.
-    std::string text = readText(singularis::test::modelPath("inria-left-hand"));
-    const std::string from = "  time_limit: 60\n";
-    ASSERT_NE(text.find(from), std::string::npos);
-    const std::string hand = scratch("inria-max-memory.yaml");
-    std::ofstream(hand) << text.replace(text.find(from), from.size(), from + "  parameters: {max_memory: 10}\n");
+    const std::string hand = inriaWithSmallCharts("inria-max-memory.yaml", "  parameters: {max_memory: 10}\n");
     const CliRun h = runCli("plan " + hand + " --out " + out);
     EXPECT_EQ(h.status, 1) << h.err;
     const nlohmann::json j = readJson(out);

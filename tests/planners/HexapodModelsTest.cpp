@@ -107,12 +107,15 @@ TEST(RoboCraneRotation, TheStartsOnThetaZeroAreOneOrientation)  // Sect. 6.4.1
 
 TEST(HexapodAtlas, TwoThreadsCuttingDomainsBuildTheSameAtlasAndPath)
 {
-    // The INRIA hand's 6-D GBF: its chart domains have hundreds of neighbours of about a
-    // thousand vertices each, so the neighbours' cuts are shared (Atlas::cutDomains).
+    // The INRIA hand's 6-D GBF with small charts (r = 2, the file has 10): its chart domains have
+    // hundreds of neighbours of about a thousand vertices each, so the neighbours' cuts are shared
+    // (Atlas::cutDomains).
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const planners::HexapodPlanningProblem p =
+    planners::HexapodPlanningProblem p =
         planners::loadHexapodPlanningProblem(std::string(SINGULARIS_MODELS_DIR) + "/inria-left-hand.yaml");
     ASSERT_EQ(p.planner, "atlas_gbf");
+    p.radius = 2.0;
+    p.epsilon = 1.0;
     struct Run
     {
         std::vector<Eigen::VectorXd> states, centres;
