@@ -93,8 +93,28 @@ namespace singularis::benchmarking
         benchmark.addExperimentParameter("b_max", "REAL", std::to_string(problem.bMax));
         benchmark.addExperimentParameter("r", "REAL", std::to_string(problem.radius));
         benchmark.addExperimentParameter("delta", "REAL", std::to_string(problem.delta));
+        // Benchmark sets up every planner on the one problem definition before the first run, and
+        // some setups install an objective there when it has none (BITstar, path length with a
+        // threshold no path meets): a PRM set up after it would then optimise for its whole time.
+        // So each planner is set up here on the problem as the file gives it, and runs with the
+        // objective its own setup saw or installed.
+        const ompl::base::ProblemDefinitionPtr pdef = context.setup->getProblemDefinition();
+        const ompl::base::OptimizationObjectivePtr given = pdef->getOptimizationObjective();
+        if (!context.setup->getSpaceInformation()->isSetup())
+            context.setup->getSpaceInformation()->setup();
+        std::map<const ompl::base::Planner *, ompl::base::OptimizationObjectivePtr> objectives;
         for (const auto &planner : experiment.planners)
+        {
+            pdef->setOptimizationObjective(given);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+            objectives[planner.get()] = pdef->getOptimizationObjective();
             benchmark.addPlanner(planner);
+        }
+        pdef->setOptimizationObjective(given);
+        benchmark.setPlannerSwitchEvent([pdef, objectives](const ompl::base::PlannerPtr &planner) {
+            pdef->setOptimizationObjective(objectives.at(planner.get()));
+        });
 
         ExperimentResult result;
         auto *atlasSpace = dynamic_cast<ompl::base::AtlasStateSpace *>(context.setup->getStateSpace().get());
