@@ -1,10 +1,13 @@
 // `singularis benchmark CONFIG` and `singularis competition DIR`: planners × problems through
 // ompl::tools::Benchmark, .log files for ompl_benchmark_statistics and Planner Arena.
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include <spawn.h>
@@ -22,6 +25,7 @@
 #include "singularis/benchmarking/BenchmarkConfig.h"
 #include "singularis/benchmarking/Experiment.h"
 #include "singularis/benchmarking/Summary.h"
+#include "singularis/mechanisms/HexapodFile.h"
 #include "singularis/mechanisms/YamlReader.h"
 
 namespace po = boost::program_options;
@@ -153,18 +157,24 @@ namespace singularis::apps
         po::options_description options("singularis benchmark");
         options.add_options()("config", po::value<std::string>()->required(), "benchmark config")(
             "plugin-dir", po::value<std::vector<std::string>>()->default_value({}, ""), "folder of plugins (*.so)")(
-            "run-count", po::value<unsigned>(), "runs per planner (overrides the config)")(
+            "run-count", po::value<long long>(), "runs per planner (overrides the config)")(
             "time-limit", po::value<double>(), "seconds per run (overrides the config)")(
             "output", po::value<std::string>(), "log file (overrides the config)")("quiet", "no progress");
         const po::variables_map vm = parseCommandLine(args, options, "config", usage);
         const plugins::PluginRegistry registry = pluginRegistry(vm["plugin-dir"].as<std::vector<std::string>>());
         benchmarking::BenchmarkConfig config = benchmarking::loadBenchmarkConfig(vm["config"].as<std::string>(), registry);
         if (vm.count("run-count"))
-            config.runCount = vm["run-count"].as<unsigned>();
+            config.runCount = positiveInteger(vm, "run-count", usage);
         if (vm.count("time-limit"))
             config.timeLimit = vm["time-limit"].as<double>();
         if (vm.count("output"))
+        {
             config.output = vm["output"].as<std::string>();
+            if (config.output.empty())
+                throw UsageError{"--output needs a log file name\n" + usage};
+        }
+        if (fs::is_directory(config.output))  // with several spaces its name would get -SPACE.log
+            throw UsageError{"cannot write the log '" + config.output + "': it is a folder"};
         if (config.runCount == 0 || !(config.timeLimit > 0.0))
             throw UsageError{"--run-count and --time-limit must be positive\n" + usage};
 
@@ -204,6 +214,46 @@ namespace singularis::apps
         {
             std::ifstream in(path);
             return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        }
+
+        /** The settings a log of OMPL's Benchmark was run with, and whether it is complete: its
+            "N planners" line and N blocks, each ended by the line ".". */
+        struct LogHeader
+        {
+            bool complete = false;
+            std::optional<double> seed, seconds, runs;
+        };
+
+        LogHeader readLogHeader(const std::string &path)
+        {
+            std::ifstream in(path);
+            LogHeader h;
+            long planners = -1, ends = 0;
+            std::string line, last;
+            const auto valueBefore = [&line](const std::string &suffix) -> std::optional<double> {
+                if (line.size() <= suffix.size() || line.compare(line.size() - suffix.size(), suffix.size(), suffix) != 0)
+                    return std::nullopt;
+                char *end = nullptr;
+                const double v = std::strtod(line.c_str(), &end);
+                return end == line.c_str() + (line.size() - suffix.size()) ? std::optional<double>(v) : std::nullopt;
+            };
+            while (std::getline(in, line))
+            {
+                if (line == ".")
+                    ++ends;
+                else if (const auto n = valueBefore(" planners"))
+                    planners = static_cast<long>(*n);
+                else if (const auto v = valueBefore(" is the random seed"))
+                    h.seed = v;
+                else if (const auto t = valueBefore(" seconds per run"))
+                    h.seconds = t;
+                else if (const auto r = valueBefore(" runs per planner"))
+                    h.runs = r;
+                if (line.find_first_not_of(" \t\r") != std::string::npos)
+                    last = line;
+            }
+            h.complete = planners >= 0 && ends == planners && last == ".";
+            return h;
         }
 
         /** Every log of the competition folder (finished earlier or now) through report.py: one
@@ -248,13 +298,14 @@ namespace singularis::apps
         options.add_options()("problems", po::value<std::string>()->required(), "folder of YAML problem files")(
             "planners", po::value<std::string>()->required(), "planners, NAME or NAME@SPACE")(
             "out", po::value<std::string>()->required(), "folder of the logs")(
-            "run-count", po::value<unsigned>()->default_value(5), "runs per planner")(
+            "run-count", po::value<long long>()->default_value(5), "runs per planner")(
             "time-limit", po::value<double>()->default_value(10.0), "seconds per run")(
-            "seed", po::value<unsigned>()->default_value(1), "OMPL's random seed")(
+            "seed", po::value<long long>()->default_value(1), "OMPL's random seed")(
             "plugin-dir", po::value<std::vector<std::string>>()->default_value({}, ""), "folder of plugins (*.so)")(
             "no-report", "only the logs: no competition.db and ranking.md")("quiet", "no progress");
         const po::variables_map vm = parseCommandLine(args, options, "problems", usage);
-        const unsigned runCount = vm["run-count"].as<unsigned>();
+        const unsigned runCount = positiveInteger(vm, "run-count", usage);
+        const unsigned seed = positiveInteger(vm, "seed", usage);
         const double timeLimit = vm["time-limit"].as<double>();
         if (runCount == 0 || !(timeLimit > 0.0))
             throw UsageError{"--run-count and --time-limit must be positive\n" + usage};
@@ -266,18 +317,30 @@ namespace singularis::apps
         if (fs::exists(out, status) && !fs::is_directory(out, status))
             throw UsageError{"--out '" + out.string() + "' exists and is not a folder\n" + usage};
         std::vector<fs::path> files;
+        std::size_t hexapods = 0;
         for (const auto &entry : fs::directory_iterator(folder))
             if (entry.is_regular_file() && entry.path().extension() == ".yaml" && isPlanningProblem(entry.path()))
-                files.push_back(entry.path());
+            {
+                if (mechanisms::isHexapodFile(entry.path().string()))
+                    ++hexapods;  // planned by `plan` (book ch. 6), not by OMPL's Benchmark
+                else
+                    files.push_back(entry.path());
+            }
         std::sort(files.begin(), files.end());
         if (files.empty())
-            throw UsageError{"no .yaml problem file (with a 'planning' section) in '" + folder.string() + "'"};
+            throw UsageError{"no .yaml mechanism problem file (with a 'planning' section) in '" + folder.string() + "'" +
+                             (hexapods ? " (hexapod problems are planned by 'plan' only)" : "")};
+        if (hexapods && !vm.count("quiet"))
+            std::cerr << "competition: " << hexapods << " hexapod problem(s) in '" << folder.string()
+                      << "' skipped: hexapods are planned by 'plan' only\n";
 
         // (planner, space) pairs; everything is checked before the first run.
         std::vector<std::pair<std::string, std::string>> entrants;
         std::stringstream list(vm["planners"].as<std::string>());
         for (std::string item; std::getline(list, item, ',');)
         {
+            if (item.empty())
+                throw UsageError{"--planners has an empty item in '" + vm["planners"].as<std::string>() + "'\n" + usage};
             const auto at = item.find('@');
             const std::string name = item.substr(0, at);
             const std::string space = at == std::string::npos ? "" : item.substr(at + 1);
@@ -286,9 +349,13 @@ namespace singularis::apps
             if (!space.empty() && !registry.spaces().has(space))
                 throw UsageError{"unknown state space '" + space + "' (known: " + mechanisms::joinNames(registry.spaces().names()) + ")"};
             entrants.emplace_back(name, benchmarking::ownsItsAtlas(name) ? "projected" : space);
+            if (std::count(entrants.begin(), entrants.end(), entrants.back()) > 1)
+                throw UsageError{"--planners gives '" + item + "' twice"};
         }
+        if (entrants.empty())
+            throw UsageError{"--planners is empty\n" + usage};
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-        ompl::RNG::setSeed(vm["seed"].as<unsigned>());
+        ompl::RNG::setSeed(seed);
         struct Entry
         {
             Experiment experiment;
@@ -305,9 +372,28 @@ namespace singularis::apps
                 const std::string log = (out / (experiment + "@" + name + ".log")).string();
                 if (fs::exists(log))
                 {
+                    // A finished log is kept when it was run as this call asks; one cut short (a
+                    // killed run, a full disk) is run again.
+                    const LogHeader h = fs::is_regular_file(log) ? readLogHeader(log) : LogHeader{};
+                    if (h.complete)
+                    {
+                        const auto same = [](const std::optional<double> &a, double b) {
+                            return a && std::abs(*a - b) <= 1e-5 * std::abs(b);
+                        };
+                        if (!same(h.seed, seed) || !same(h.seconds, timeLimit) || !same(h.runs, runCount))
+                            throw UsageError{"'" + log + "' was run with other settings (" + (h.runs ? std::to_string(long(*h.runs)) : "?") +
+                                             " runs, " + (h.seconds ? std::to_string(*h.seconds) : "?") + " s, seed " +
+                                             (h.seed ? std::to_string(long(*h.seed)) : "?") +
+                                             "): its ranking would mix them with this call's; give another --out folder, "
+                                             "the same --run-count, --time-limit and --seed, or remove the log"};
+                        if (!vm.count("quiet"))
+                            std::cerr << "competition: " << log << " exists, skipped\n";
+                        continue;
+                    }
+                    if (!fs::is_regular_file(log))
+                        throw UsageError{"'" + log + "' is not a file"};
                     if (!vm.count("quiet"))
-                        std::cerr << "competition: " << log << " exists, skipped\n";
-                    continue;
+                        std::cerr << "competition: " << log << " is incomplete, run again\n";
                 }
                 Entry entry{benchmarking::makeExperiment(experiment, problem, space, registry), log};
                 benchmarking::addPlanner(entry.experiment, registry, name);

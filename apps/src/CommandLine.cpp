@@ -1,5 +1,7 @@
 #include "CommandLine.h"
 
+#include <limits>
+
 #include "Commands.h"
 
 namespace po = boost::program_options;
@@ -30,5 +32,14 @@ namespace singularis::apps
             throw UsageError{std::string(e.what()) + "\n" + usage};
         }
         return vm;
+    }
+
+    unsigned positiveInteger(const po::variables_map &vm, const std::string &name, const std::string &usage)
+    {
+        const long long v = vm[name].as<long long>();
+        if (v < 1 || v > static_cast<long long>(std::numeric_limits<unsigned>::max()))
+            throw UsageError{"--" + name + " must be an integer from 1 to " + std::to_string(std::numeric_limits<unsigned>::max()) +
+                             ", not " + std::to_string(v) + "\n" + usage};
+        return static_cast<unsigned>(v);
     }
 }

@@ -501,7 +501,7 @@ namespace singularis::apps
         options.add_options()("file", po::value<std::string>()->required(), "problem file")(
             "planner", po::value<std::string>(), "planner (default: the file's, else atlas_astar)")(
             "time-limit", po::value<double>(), "seconds (default: the file's, else 10)")(
-            "seed", po::value<unsigned>()->default_value(1), "seed of OMPL's random numbers")(
+            "seed", po::value<long long>()->default_value(1), "seed of OMPL's random numbers")(
             "out", po::value<std::string>()->required(), "path.json")("svg", po::value<std::string>(), "plot");
         const po::variables_map vm = parseCommandLine(args, options, "file", usage);
         if (vm.count("time-limit") && !(vm["time-limit"].as<double>() > 0.0))
@@ -512,7 +512,7 @@ namespace singularis::apps
             targets.push_back(vm["svg"].as<std::string>());
         checkOutputs(targets, {vm["file"].as<std::string>()});
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        ompl::RNG::setSeed(vm["seed"].as<unsigned>());  // before any planner draws a number
+        ompl::RNG::setSeed(positiveInteger(vm, "seed", usage));  // before any planner draws a number
         if (mechanisms::isHexapodFile(vm["file"].as<std::string>()))
         {
             try

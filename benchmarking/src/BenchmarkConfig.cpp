@@ -158,6 +158,8 @@ namespace singularis::benchmarking
                         if (!registry.spaces().has(item))
                             fail(e, path, "unknown state space '" + item + "' (known: " +
                                               mechanisms::joinNames(registry.spaces().names()) + ")");
+                        if (std::find(c.spaces.begin(), c.spaces.end(), item) != c.spaces.end())
+                            fail(e, path, "state space '" + item + "' is given twice");
                         c.spaces.push_back(item);
                     }
                 }
@@ -173,7 +175,11 @@ namespace singularis::benchmarking
                 else if (e.key == "run_count")
                     c.runCount = integer(e, path, 1);
                 else if (e.key == "output")
+                {
+                    if (e.value.empty())
+                        fail(e, path, "expected 'output' as a log file name");
                     c.output = e.value;
+                }
                 else if (e.key == "simplify")
                     c.simplify = boolean(e, path);
                 else if (e.key == "seed")

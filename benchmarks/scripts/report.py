@@ -102,6 +102,18 @@ def plots(data, folder):
     return written
 
 
+def complete(log):
+    """The log has its 'N planners' line and N blocks, each ended by the line '.', the last one at
+    its end: OMPL's Benchmark wrote all of it."""
+    with open(log, errors="replace") as f:
+        lines = [line.strip() for line in f]
+    while lines and not lines[-1]:
+        lines.pop()
+    planners = [line for line in lines if line.endswith(" planners") and line.split()[0].isdigit()]
+    return (bool(lines) and lines[-1] == "." and len(planners) == 1
+            and lines.count(".") == int(planners[0].split()[0]))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("logs", nargs="+")
@@ -114,9 +126,17 @@ def main():
     for log in args.logs:
         if not os.path.isfile(log):
             sys.exit(f"report.py: no log '{log}'")
+        if not complete(log):
+            # OMPL's statistics script loops for ever on a truncated log.
+            sys.exit(f"report.py: '{log}' is not a complete OMPL log (empty, or it does not end with the line '.')")
     temporary = f"{args.db}.tmp.{os.getpid()}"
-    subprocess.run(["ompl_benchmark_statistics", *args.logs, "-d", temporary], check=True, stdout=subprocess.DEVNULL)
-    os.replace(temporary, args.db)
+    try:
+        subprocess.run(["ompl_benchmark_statistics", *args.logs, "-d", temporary], check=True,
+                       stdout=subprocess.DEVNULL, timeout=3600)
+        os.replace(temporary, args.db)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
     data = load(args.db)
     text = table(data)
     if args.rank:

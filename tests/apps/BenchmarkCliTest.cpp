@@ -119,8 +119,10 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     const std::string dir = folder("competition");
     fs::create_directories(dir + "/problems");
     fs::copy_file(kWorld, dir + "/problems/sinusoid-plan.yaml");
-    // A mechanism without a `planning:` section is not a problem: skipped.
+    // A mechanism without a `planning:` section is not a problem: skipped. So is a hexapod
+    // problem, planned by `plan` only (it made the whole competition fail).
     fs::copy_file(std::string(SINGULARIS_MODELS_DIR) + "/sinusoid.yaml", dir + "/problems/sinusoid.yaml");
+    fs::copy_file(std::string(SINGULARIS_MODELS_DIR) + "/hexacrane-sphere.yaml", dir + "/problems/hexacrane-sphere.yaml");
     const std::string command = "competition " + dir + "/problems --planners atlas_astar,RRTConnect@atlas --run-count 1 "
                                 "--time-limit 1 --out " + dir + "/out";
     {
@@ -137,6 +139,7 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     }
     const auto first = runCli(command);
     ASSERT_EQ(first.status, 0) << first.err;
+    EXPECT_NE(first.err.find("1 hexapod problem(s) in '" + dir + "/problems' skipped"), std::string::npos) << first.err;
     const std::string a = dir + "/out/sinusoid-plan@projected@atlas_astar.log";
     const std::string b = dir + "/out/sinusoid-plan@atlas@RRTConnect.log";
     ASSERT_TRUE(fs::exists(a));
@@ -161,6 +164,87 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     EXPECT_TRUE(fs::exists(b));
     EXPECT_EQ(second.out.find("AtlasAStar"), std::string::npos) << second.out;
     EXPECT_NE(second.out.find("RRTConnect"), std::string::npos) << second.out;
+    // A log cut short (a killed run) is run again, not kept; OMPL's statistics script looped for
+    // ever on it.
+    const std::string whole = readText(b);
+    std::ofstream(b) << whole.substr(0, whole.size() / 2);
+    const auto third = runCli(command);
+    ASSERT_EQ(third.status, 0) << third.err;
+    EXPECT_NE(third.err.find(b + " is incomplete, run again"), std::string::npos) << third.err;
+    EXPECT_EQ(readText(b).substr(readText(b).size() - 2), ".\n");
+    // Other settings would mix two budgets in one ranking: refused, and nothing is run.
+    const std::string base = "competition " + dir + "/problems --planners atlas_astar,RRTConnect@atlas --out " + dir + "/out";
+    for (const std::string other : {" --run-count 2 --time-limit 1", " --run-count 1 --time-limit 1 --seed 9"})
+    {
+        const auto mixed = runCli(base + other);
+        EXPECT_EQ(mixed.status, 2) << mixed.err;
+        EXPECT_NE(mixed.err.find("was run with other settings (1 runs, 1.000000 s, seed 1)"), std::string::npos) << mixed.err;
+    }
+    const auto longer = runCli("competition " + dir + "/problems --planners atlas_astar --run-count 1 --time-limit 2 --out " +
+                               dir + "/out");
+    EXPECT_EQ(longer.status, 2) << longer.err;
+    EXPECT_EQ(readText(a), kept);
+}
+
+TEST(BenchmarkCli, CountsSeedsAndListsAreCheckedBeforeAnyRun)
+{
+    const std::string dir = folder("checks");
+    fs::create_directories(dir + "/problems");
+    fs::copy_file(kWorld, dir + "/problems/sinusoid-plan.yaml");
+    std::ofstream(dir + "/sine.cfg") << "[problem]\nworld = " << kWorld << "\n[benchmark]\ntime_limit = 1\nrun_count = 1\noutput = "
+                                     << dir << "/sine.log\n[planner]\natlas_gbf=\n";
+    const std::string competition = "competition " + dir + "/problems --out " + dir + "/out --time-limit 1 ";
+    struct Case
+    {
+        std::string arguments, message;
+    };
+    // An unsigned option took -1 for 4294967295 runs (a hang) or seeds; seed 0 was random.
+    const Case cases[] = {
+        {"benchmark " + dir + "/sine.cfg --run-count -1", "--run-count must be an integer from 1 to 4294967295, not -1"},
+        {"benchmark " + dir + "/sine.cfg --run-count 0", "--run-count must be an integer from 1 to 4294967295, not 0"},
+        {competition + "--planners atlas_gbf --run-count -1", "--run-count must be an integer from 1 to 4294967295, not -1"},
+        {competition + "--planners atlas_gbf --seed 0", "--seed must be an integer from 1 to 4294967295, not 0"},
+        {competition + "--planners atlas_gbf --seed -1", "--seed must be an integer from 1 to 4294967295, not -1"},
+        {"plan " + kWorld + " --seed -1 --out " + dir + "/p.json", "--seed must be an integer from 1 to 4294967295, not -1"},
+        {competition + "--planners ''", "--planners is empty"},
+        {competition + "--planners atlas_gbf,,RRTConnect", "--planners has an empty item in 'atlas_gbf,,RRTConnect'"},
+        {competition + "--planners RRTConnect@atlas,atlas_gbf,RRTConnect@atlas", "--planners gives 'RRTConnect@atlas' twice"},
+        // A folder or an empty name as the log: several spaces wrote FOLDER-SPACE.log beside it.
+        {"benchmark " + dir + "/sine.cfg --output " + dir, "cannot write the log '" + dir + "': it is a folder"},
+        {"benchmark " + dir + "/sine.cfg --output ''", "--output needs a log file name"},
+    };
+    for (const Case &c : cases)
+    {
+        const auto r = runCli(c.arguments);
+        EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\n" << r.err;
+    }
+    // A state space given twice ran each planner twice in one experiment.
+    std::ofstream(dir + "/twice.cfg") << "[problem]\nworld = " << kWorld << "\nstatespace = atlas, atlas\n[planner]\nrrtconnect=\n";
+    const auto twice = runCli("benchmark " + dir + "/twice.cfg");
+    EXPECT_EQ(twice.status, 2);
+    EXPECT_EQ(twice.err, dir + "/twice.cfg:3:1: state space 'atlas' is given twice\n");
+    EXPECT_FALSE(fs::exists(dir + "/out"));
+    EXPECT_FALSE(fs::exists(dir + "/sine.log"));
+    EXPECT_FALSE(fs::exists(dir + "/p.json"));
+}
+
+TEST(BenchmarkCli, APlannerRunsWithTheObjectiveItWouldHaveAlone)
+{
+    // BITstar's setup puts a path-length objective that no path satisfies on the problem that all
+    // the experiment's planners share; PRM, set up after it, then optimised for its whole time
+    // (the full limit instead of a few hundredths of a second on the sinusoid).
+    const std::string dir = folder("objective");
+    std::ofstream(dir + "/order.cfg") << "[problem]\nworld = " << kWorld << "\nstatespace = projected\n[benchmark]\n"
+                                         "time_limit = 20\nrun_count = 1\nsimplify = false\noutput = " << dir
+                                      << "/order.log\n[planner]\nbitstar=\nprm=\n";
+    const auto r = runCli("benchmark " + dir + "/order.cfg --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string db = dir + "/order.db";
+    shell("ompl_benchmark_statistics " + dir + "/order.log -d " + db + " 2>&1");
+    const std::string prm = sql(db, "SELECT r.solved, r.time < 10 FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id "
+                                    "WHERE p.name = 'geometric_PRM'");
+    EXPECT_EQ(prm, "1|1\n");
 }
 
 TEST(BenchmarkCli, BundledSinusoidConfigAndTwinGiveLogsTheReportTurnsIntoATable)
