@@ -49,10 +49,14 @@ namespace singularis::apps
         }
 
         nlohmann::json pointsJson(const mechanisms::Formulation &f, const mechanisms::SingularitySystem &s,
-                                  const mechanisms::SingularPoints &points)
+                                  const mechanisms::SingularPoints &points, const solver::SolverStats &stats,
+                                  bool interrupted)
         {
             nlohmann::json j;
             j["set"] = toString(s.set);
+            // As in the boxes' stats: the points of a run a limit stopped may miss parts of the set.
+            j["complete"] = stats.complete;
+            j["interrupted"] = interrupted;
             j["clusters"] = points.clusters.size();
             j["points"] = nlohmann::json::array();
             for (const auto &p : points.points)
@@ -123,6 +127,18 @@ namespace singularis::apps
                 hi.push_back(jsonNumber(r.hi));
             }
             j["boxes"].push_back({{"lo", std::move(lo)}, {"hi", std::move(hi)}, {"certified", b.certified}});
+        }
+        // What a limit left unexplored: with `boxes`, an enclosure of the whole set.
+        j["pending"] = nlohmann::json::array();
+        for (const auto &b : set.pending)
+        {
+            nlohmann::json lo = nlohmann::json::array(), hi = nlohmann::json::array();
+            for (const auto &r : b)
+            {
+                lo.push_back(jsonNumber(r.lo));
+                hi.push_back(jsonNumber(r.hi));
+            }
+            j["pending"].push_back({{"lo", std::move(lo)}, {"hi", std::move(hi)}});
         }
         const solver::SolverStats &st = set.stats;
         j["stats"] = {{"time_s", st.timeSeconds},       {"boxes_processed", st.boxesProcessed},
@@ -297,7 +313,7 @@ namespace singularis::apps
             pointOptions.maxPoints = static_cast<std::size_t>(vm["max-points"].as<long>());
             const mechanisms::SingularPoints points = mechanisms::singularPoints(f, system, boxes, pointOptions);
             clusters = points.clusters.size();
-            outputs.emplace_back(vm["points"].as<std::string>(), pointsJson(f, system, points).dump(1) + "\n");
+            outputs.emplace_back(vm["points"].as<std::string>(), pointsJson(f, system, points, boxes.stats, interrupted).dump(1) + "\n");
         }
         if (projection)
         {

@@ -216,14 +216,14 @@ namespace singularis::solver
             std::vector<std::size_t> sized_;  ///< the variables that are not auxiliary
         };
 
-        bool lexicographicallyLess(const SolutionBox &a, const SolutionBox &b)
+        bool lexicographicallyLess(const Box &a, const Box &b)
         {
-            for (std::size_t i = 0; i < a.box.size(); ++i)
+            for (std::size_t i = 0; i < a.size(); ++i)
             {
-                if (a.box[i].lo != b.box[i].lo)
-                    return a.box[i].lo < b.box[i].lo;
-                if (a.box[i].hi != b.box[i].hi)
-                    return a.box[i].hi < b.box[i].hi;
+                if (a[i].lo != b[i].lo)
+                    return a[i].lo < b[i].lo;
+                if (a[i].hi != b[i].hi)
+                    return a[i].hi < b[i].hi;
             }
             return false;
         }
@@ -376,6 +376,8 @@ namespace singularis::solver
             result.stats.complete = search.pending.empty();
             result.stats.timeSeconds = elapsed();
             result.boxes = std::move(search.solutions);
+            for (const Search::Pending &p : search.pending)
+                result.pending.emplace_back(p.box.begin(), p.box.begin() + static_cast<std::ptrdiff_t>(system.numVariables()));
             return result;
         }
     }  // namespace
@@ -392,12 +394,16 @@ namespace singularis::solver
             result = solve(elimination->reduced(), options, elimination.get());
             for (auto &b : result.boxes)
                 b.box = elimination->expand(b.box);
+            for (Box &b : result.pending)
+                b = elimination->expand(b);
             result.stats.eliminatedVariables = static_cast<long>(elimination->numEliminated());
         }
         else
             result = solve(system, options, nullptr);
         result.variables = system.variableNames();
-        std::sort(result.boxes.begin(), result.boxes.end(), lexicographicallyLess);
+        std::sort(result.boxes.begin(), result.boxes.end(),
+                  [](const SolutionBox &a, const SolutionBox &b) { return lexicographicallyLess(a.box, b.box); });
+        std::sort(result.pending.begin(), result.pending.end(), lexicographicallyLess);
         result.stats.timeSeconds = std::chrono::duration<double>(Clock::now() - start).count();
         return result;
     }

@@ -114,8 +114,10 @@ TEST(SingularitiesCli, ForwardSetOfTheThreeSliderWritesBoxesAndPoints)
         EXPECT_TRUE(stats[key].is_number()) << key;
     EXPECT_EQ(stats["complete"], true);
     EXPECT_EQ(stats["solution_boxes"].get<std::size_t>(), boxes["boxes"].size());
+    EXPECT_TRUE(boxes["pending"].is_array() && boxes["pending"].empty());
 
     const auto points = nlohmann::json::parse(readText(dir + "/points.json"));
+    EXPECT_EQ(points["complete"], true);
     int representatives = 0, rpm = 0, iim = 0;
     for (const auto &p : points["points"])
     {
@@ -250,6 +252,38 @@ TEST(SingularitiesCli, ALimitStopsTheRunAndStillWritesTheBoxes)
     EXPECT_EQ(boxes["stats"]["complete"], false);
     EXPECT_EQ(boxes["stats"]["interrupted"], false);
     EXPECT_LE(boxes["stats"]["boxes_processed"].get<long>(), 5 + 2);
+    // The boxes left unexplored are written too: with the solution boxes they enclose the whole
+    // C-space, the ellipses yB = +-yA, yA^2 + xC^2 = 1.
+    const auto &pending = boxes["pending"];
+    ASSERT_EQ(static_cast<long>(pending.size()), boxes["stats"]["pending_boxes"].get<long>());
+    ASSERT_GT(pending.size(), 0u);
+    const auto inside = [](const nlohmann::json &box, const std::array<double, 3> &q) {
+        for (std::size_t i = 0; i < 3; ++i)
+            if (q[i] < box["lo"][i].get<double>() - 1e-12 || q[i] > box["hi"][i].get<double>() + 1e-12)
+                return false;
+        return true;
+    };
+    for (int k = 0; k < 720; ++k)
+    {
+        const double t = 2.0 * M_PI * k / 720.0;
+        for (const double sign : {1.0, -1.0})
+        {
+            const std::array<double, 3> q{std::sin(t), sign * std::sin(t), std::cos(t)};  // yA, yB, xC
+            bool found = false;
+            for (const auto &b : boxes["boxes"])
+                found = found || inside(b, q);
+            for (const auto &b : pending)
+                found = found || inside(b, q);
+            EXPECT_TRUE(found) << "t = " << t << ", sign " << sign;
+        }
+    }
+    // The points say so as well.
+    const CliRun p = runCli("singularities " + kSlider + " --set forward --sigma 0.001 --max-boxes 5 --quiet --out " + dir +
+                            "/f.json --points " + dir + "/p.json");
+    ASSERT_EQ(p.status, 0) << p.err;
+    const auto points = nlohmann::json::parse(readText(dir + "/p.json"));
+    EXPECT_EQ(points["complete"], false);
+    EXPECT_EQ(points["interrupted"], false);
 }
 
 TEST(SingularitiesCli, CtrlCStopsTheRunAndStillWritesWhatWasFound)

@@ -41,6 +41,9 @@ namespace singularis::solver
     {
         std::vector<std::string> variables;
         std::vector<SolutionBox> boxes;
+        /** The boxes a limit or an interruption left unprocessed (stats.pendingBoxes of them), over
+            the same variables: every solution lies in `boxes` or here. Empty when stats.complete. */
+        std::vector<Box> pending;
         SolverStats stats;
     };
 }
