@@ -323,13 +323,30 @@ namespace singularis::mechanisms
         }
         catch (const solver::ExpressionError &e)
         {
-            const bool quoted = node.Tag() == "!";
+            // The column inside the scalar when its text stands verbatim on its line (plain, or
+            // quoted without escapes); the scalar's start otherwise (folded, multi-line, escapes).
+            int offset = 0;
+            const YAML::Mark mark = node.Mark();
+            std::ifstream in(file_);
+            std::string line;
+            for (int k = 0; !mark.is_null() && k <= mark.line && std::getline(in, line); ++k)
+                if (k == mark.line)
+                {
+                    std::size_t start = static_cast<std::size_t>(mark.column);
+                    if (start < line.size() && (line[start] == '"' || line[start] == '\''))
+                        ++start;
+                    if (line.compare(start, text.size(), text) == 0)
+                        offset = static_cast<int>(start - static_cast<std::size_t>(mark.column) + e.column());
+                }
+            std::string shown = text;  // one line
+            std::replace_if(shown.begin(), shown.end(), [](char c) { return c == '\n' || c == '\t' || c == '\r'; }, ' ');
+            shown.erase(shown.find_last_not_of(' ') + 1);
             const std::string later =
                 laterSymbol == laterConstants_.end()
                     ? ""
                     : ": it is defined later, at line " + std::to_string(laterSymbol->second.Mark().line + 1) +
                           ", and a constant may use only the constants above it";
-            fail(node, "in " + what + " '" + text + "': " + e.what() + later, static_cast<int>(e.column()) + (quoted ? 1 : 0));
+            fail(node, "in " + what + " '" + shown + "': " + e.what() + later, offset);
         }
     }
 
