@@ -141,7 +141,7 @@ namespace singularis::apps
         std::cout << "named coordinates: " << list(coordinates) << "\n";
         std::cout << "velocity equation L: " << report.velocityRows << " x " << report.velocityCols;
         if (report.removedVelocityRows)
-            std::cout << " (" << report.removedVelocityRows << " dependent loop rows removed)";
+            std::cout << " (" << report.removedVelocityRows << " dependent rows removed)";
         std::cout << "; L_y: " << (f.hasInputs() ? "square" : "needs inputs")
                   << "; L_z: " << (f.hasOutputs() ? "square" : "needs outputs") << "\n";
         if (report.assembled)

@@ -319,9 +319,13 @@ namespace singularis::mechanisms
         if (!report.assembled || rank >= report.equations)
             return;
         std::ostringstream message;
-        message << "its " << report.equations << " equations have rank " << rank << " at the seed's assembly: " << who
-                << " need independent equations (write the mechanism without its redundant constraints, e.g. in "
-                   "equation form)";
+        const bool jointForm = dynamic_cast<const JointFormulation *>(file.formulation.get()) != nullptr;
+        message << "its " << report.equations << " equations have rank " << rank << " at "
+                << (file.seed.empty() ? "the assembly found" : "the seed's assembly") << ": " << who
+                << " need independent equations ("
+                << (jointForm ? "write the mechanism without its redundant constraints, e.g. in equation form"
+                              : "remove the equations that follow from the others")
+                << ")";
         throw InputError(file.path, file.mobilityLine, file.mobilityColumn, message.str());
     }
 

@@ -384,5 +384,17 @@ TEST(SingularitiesCli, AnOverconstrainedLinkageIsAnInputErrorNotACrash)
     const CliRun r = runCli("singularities " + file + " --set forward --sigma 0.05 --out " + dir + "/boxes.json");
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find("equations have rank"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("at the seed's assembly"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("write the mechanism without its redundant constraints, e.g. in equation form"), std::string::npos)
+        << r.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/boxes.json"));
+    // In equation form, without a seed: no advice to write it in equation form.
+    const std::string equations = dir + "/three-slider-redundant.yaml";
+    std::ofstream(equations) << "name: three-slider-redundant\nvariables: {yA: [-2, 2], yB: [-2, 2], xC: [-2, 2]}\n"
+                                "equations: [yA^2 + xC^2 = 1, yB^2 + xC^2 = 1, yA^2 - yB^2 = 0]\ninputs: [yA]\noutputs: [yB]\n";
+    const CliRun e = runCli("singularities " + equations + " --set forward --sigma 0.05 --out " + dir + "/boxes.json");
+    EXPECT_EQ(e.status, 2) << e.err;
+    EXPECT_NE(e.err.find("its 3 equations have rank 2 at the assembly found: the singularity systems need independent "
+                         "equations (remove the equations that follow from the others)"),
+              std::string::npos) << e.err;
 }
