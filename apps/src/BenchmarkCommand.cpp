@@ -342,10 +342,10 @@ namespace singularis::apps
             if (item.empty())
                 throw UsageError{"--planners has an empty item in '" + vm["planners"].as<std::string>() + "'\n" + usage};
             const auto at = item.find('@');
-            const std::string name = item.substr(0, at);
+            const std::string name = registry.planners().match(item.substr(0, at));  // as in configs: any letter case
             const std::string space = at == std::string::npos ? "" : item.substr(at + 1);
-            if (!registry.planners().has(name))
-                throw UsageError{"unknown planner '" + name + "' (known: " + mechanisms::joinNames(registry.planners().names()) + ")"};
+            if (name.empty())
+                throw UsageError{"unknown planner '" + item.substr(0, at) + "' (known: " + mechanisms::joinNames(registry.planners().names()) + ")"};
             if (!space.empty() && !registry.spaces().has(space))
                 throw UsageError{"unknown state space '" + space + "' (known: " + mechanisms::joinNames(registry.spaces().names()) + ")"};
             entrants.emplace_back(name, benchmarking::ownsItsAtlas(name) ? "projected" : space);

@@ -319,7 +319,9 @@ namespace singularis::apps
 
     std::string registeredPlannerName(const std::string &name)
     {
-        return name.rfind("ompl:", 0) == 0 ? name.substr(5) : name;
+        const std::string bare = name.rfind("ompl:", 0) == 0 ? name.substr(5) : name;
+        const std::string registered = plugins::builtinPlugins().planners().match(bare);  // any letter case
+        return registered.empty() ? bare : registered;
     }
 
     std::string unknownPlannerMessage(const std::string &name)

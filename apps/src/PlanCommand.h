@@ -69,7 +69,7 @@ namespace singularis::apps
     /** The charts of the solve: an atlas planner's own, or those of OMPL's AtlasStateSpace
         (`space: atlas`); 0 for other spaces. */
     std::size_t chartCount(const ompl::base::Planner &planner, const ompl::geometric::SimpleSetup &setup);
-    /** The plugin name of a planner given as a plugin name or as ompl:NAME. */
+    /** The plugin name of a planner given as a plugin name or as ompl:NAME, in any letter case. */
     std::string registeredPlannerName(const std::string &name);
 
     /** "unknown planner 'P' (known: ...)" when `name` (a plugin name, or ompl:NAME) is not

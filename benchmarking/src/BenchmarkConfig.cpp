@@ -67,9 +67,8 @@ namespace singularis::benchmarking
         std::string plannerName(const ConfigEntry &e, const std::string &file, const std::string &name,
                                 const plugins::PluginRegistry &registry)
         {
-            for (const auto &n : registry.planners().names())
-                if (lower(n) == lower(name))
-                    return n;
+            if (const std::string n = registry.planners().match(name); !n.empty())
+                return n;
             fail(e, file, "unknown planner '" + name + "' (known: " + mechanisms::joinNames(registry.planners().names()) + ")");
         }
 

@@ -123,7 +123,7 @@ TEST(BenchmarkCli, CompetitionSkipsFinishedRunsWhenResumed)
     // problem, planned by `plan` only (it made the whole competition fail).
     fs::copy_file(std::string(SINGULARIS_MODELS_DIR) + "/sinusoid.yaml", dir + "/problems/sinusoid.yaml");
     fs::copy_file(std::string(SINGULARIS_MODELS_DIR) + "/hexacrane-sphere.yaml", dir + "/problems/hexacrane-sphere.yaml");
-    const std::string command = "competition " + dir + "/problems --planners atlas_astar,RRTConnect@atlas --run-count 1 "
+    const std::string command = "competition " + dir + "/problems --planners atlas_astar,rrtconnect@atlas --run-count 1 "
                                 "--time-limit 1 --out " + dir + "/out";
     {
         // --out naming a file, not a folder: a usage error, not an internal one.

@@ -770,6 +770,20 @@ TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
     EXPECT_NEAR(j["states"].back()["sigma"].get<double>(), -3.0, 1e-6);
 }
 
+TEST(PlanCli, PlannerNamesAreMatchedInAnyLetterCaseAsInBenchmarkConfigs)
+{
+    const std::string out = scratch("case.json");
+    for (const std::string planner : {"ompl:rrtconnect", "RRTCONNECT", "Atlas_GBF"})
+    {
+        const CliRun r = runCli("plan " + singularis::test::modelPath("sinusoid-plan") + " --planner " + planner + " --out " + out);
+        EXPECT_EQ(r.status, 0) << planner << "\n" << r.err;
+        EXPECT_EQ(readJson(out)["status"], "solved") << planner;
+    }
+    const CliRun unknown = runCli("plan " + singularis::test::modelPath("sinusoid-plan") + " --planner rrtconect --out " + out);
+    EXPECT_EQ(unknown.status, 2);
+    EXPECT_NE(unknown.err.find("unknown planner 'rrtconect'"), std::string::npos) << unknown.err;
+}
+
 TEST(PlanCli, AnOutputThatIsTheInputFileIsRefusedAndTheFileKept)
 {
     // `--out model.yaml` overwrote the model with the results.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cctype>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -27,6 +29,22 @@ namespace singularis::plugins
         bool has(const std::string &name) const
         {
             return entries_.count(name) != 0;
+        }
+
+        /** The registered name equal to `name` up to letter case (`rrtconnect` is RRTConnect),
+            `name` itself when it is registered; empty when none is. */
+        std::string match(const std::string &name) const
+        {
+            if (has(name))
+                return name;
+            const auto lower = [](std::string text) {
+                std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+                return text;
+            };
+            for (const auto &[n, e] : entries_)
+                if (lower(n) == lower(name))
+                    return n;
+            return {};
         }
 
         /** The factory of `name`; throws std::out_of_range naming the known ones. */
