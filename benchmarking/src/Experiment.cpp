@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include <ctime>
@@ -11,6 +12,7 @@
 
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/constraint/AtlasStateSpace.h>
+#include <ompl/config.h>
 #include <ompl/util/Time.h>
 #include <ompl/util/Console.h>
 
@@ -186,8 +188,19 @@ namespace singularis::benchmarking
             // Our own stream: OMPL's saveResultsToFile() falls back to a default file in the
             // working folder when the path cannot be opened.
             {
+                std::ostringstream text;
                 std::ofstream out(temporary);
-                if (!out || !benchmark.saveResultsToStream(out) || !out.flush())
+                if (!out || !benchmark.saveResultsToStream(text))
+                    error = std::make_error_code(std::errc::io_error);
+                // Debian's OMPL has an empty OMPL_VERSION: its statistics script then stores the
+                // version "OMPL version". The version numbers are there.
+                std::string log = text.str();
+                const std::string empty = "OMPL version \n";
+                if (log.rfind(empty, 0) == 0)
+                    log.replace(0, empty.size(), "OMPL version " + std::to_string(OMPL_MAJOR_VERSION) + "." +
+                                                     std::to_string(OMPL_MINOR_VERSION) + "." +
+                                                     std::to_string(OMPL_PATCH_VERSION) + "\n");
+                if (!error && !(out << log && out.flush()))
                     error = std::make_error_code(std::errc::io_error);
             }
             if (!error)

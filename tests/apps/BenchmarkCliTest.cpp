@@ -99,6 +99,7 @@ TEST(BenchmarkCli, YamlTwinRunsAndBadConfigsFailBeforeAnyRunWithoutOutput)
     ASSERT_EQ(twin.status, 0) << twin.err;
     EXPECT_TRUE(twin.err.empty()) << twin.err;
     EXPECT_NE(readText(dir + "/twin.log").find("1 runs per planner"), std::string::npos);
+    EXPECT_EQ(readText(dir + "/twin.log").rfind("OMPL version 1.5.2\n", 0), 0u);  // Debian's OMPL_VERSION is empty
 
     std::ofstream(dir + "/bad.cfg") << "[problem]\nworld = " << kWorld << "\n[benchmark]\noutput = " << dir
                                     << "/bad.log\n[planner]\natlas_astar=\nrrtconnect=\nrrtconnect.rnage = 2\n";
