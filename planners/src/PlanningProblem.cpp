@@ -159,8 +159,34 @@ namespace singularis::planners
             p.plot = readPlot(in, n, "named coordinate", [&f](const std::string &name) { return f.coordinateIndex(name) >= 0; },
                               "a named coordinate of this mechanism");
 
-        p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start", p.mobility.mobility);
-        p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal", p.mobility.mobility);
+        // An error of a start or goal that a benchmark config overrides is told at the override
+        // (the first of them), with the place in this file.
+        const auto atOverride = [&path](const std::vector<CoordinateOverride> &list, const mechanisms::InputError &e) {
+            if (list.empty() || e.file() != path)
+                throw;
+            std::string given;
+            for (const CoordinateOverride &o : list)
+                given += (given.empty() ? "" : ", ") + o.name;
+            throw mechanisms::InputError(list.front().file, list.front().line, list.front().column,
+                                         e.message() + " (with " + given + " given here; at " + path + ":" +
+                                             std::to_string(e.line()) + ":" + std::to_string(e.column()) + ")");
+        };
+        try
+        {
+            p.startConfiguration = complete(in, startNode, p, p.start, startSeed, "start", p.mobility.mobility);
+        }
+        catch (const mechanisms::InputError &e)
+        {
+            atOverride(overrides.start, e);
+        }
+        try
+        {
+            p.goalConfiguration = complete(in, goalNode, p, p.goal, goalSeed, "goal", p.mobility.mobility);
+        }
+        catch (const mechanisms::InputError &e)
+        {
+            atOverride(overrides.goal, e);
+        }
         if (p.avoid)
         {
             // The query must lie in D: b_max > |b(q_s)|, |b(q_g)| (Sect. 5.2).
@@ -175,7 +201,14 @@ namespace singularis::planners
                     message << "the " << what << " configuration has |b| = 1/|det| = " << std::abs(b) << " > b_max = "
                             << p.bMax << ": it is "
                             << (std::isfinite(b) ? "too close to a singularity; raise 'b_max'" : "singular");
-                    in.fail(node, message.str());
+                    try
+                    {
+                        in.fail(node, message.str());
+                    }
+                    catch (const mechanisms::InputError &e)
+                    {
+                        atOverride(std::string(what) == "start" ? overrides.start : overrides.goal, e);
+                    }
                 }
             }
         }

@@ -220,6 +220,12 @@ TEST(BenchmarkCli, CountsSeedsAndListsAreCheckedBeforeAnyRun)
         EXPECT_EQ(r.status, 2) << c.arguments << "\n" << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << c.arguments << "\n" << r.err;
     }
+    // A start the config overrides is told at the override, not at the world's start.
+    std::ofstream(dir + "/start.cfg") << "[problem]\nworld = " << kWorld << "\nstart.q2 = 99\n[planner]\natlas_gbf=\n";
+    const auto start = runCli("benchmark " + dir + "/start.cfg");
+    EXPECT_EQ(start.status, 2);
+    EXPECT_EQ(start.err, dir + "/start.cfg:3:1: the start configuration has q2 = 99, outside its range [-5, 5] (with q2 given "
+                                "here; at " + kWorld + ":17:10)\n");
     // A state space given twice ran each planner twice in one experiment.
     std::ofstream(dir + "/twice.cfg") << "[problem]\nworld = " << kWorld << "\nstatespace = atlas, atlas\n[planner]\nrrtconnect=\n";
     const auto twice = runCli("benchmark " + dir + "/twice.cfg");
