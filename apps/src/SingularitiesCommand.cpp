@@ -203,10 +203,14 @@ namespace singularis::apps
             throw fail("--rho must be in (0, 1)");
         if (!(epsilon > 0) || !std::isfinite(epsilon))
             throw fail("--epsilon must be a positive number");
+        if (epsilon >= 1.0)  // λ has unit norm: m_v^T m_v >= ε >= 1 would leave RI, RO, II, IO empty
+            throw fail("--epsilon must be below 1 (the multipliers have unit norm, (3.21)-(3.22))");
         if (vm["threads"].as<int>() < 1)
             throw fail("--threads must be at least 1");
         if (vm["max-points"].as<long>() < 0)
             throw fail("--max-points must be 0 or positive");
+        if (!vm["max-points"].defaulted() && !vm.count("points"))
+            throw fail("--max-points needs --points FILE");
         if (vm.count("time-limit") && !(vm["time-limit"].as<double>() > 0))
             throw fail("--time-limit must be positive");
         if (vm["max-boxes"].as<long>() < 0)

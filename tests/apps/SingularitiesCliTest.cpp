@@ -212,6 +212,8 @@ TEST(SingularitiesCli, BadFlagsExitWithCode2AndWriteNothing)
         {kSlider + " --set forward --sigma 0" + out, "--sigma must be a positive number"},
         {kSlider + " --set forward --sigma -1" + out, "--sigma must be a positive number"},
         {kSlider + " --set forward --sigma 0.1 --epsilon 0" + out, "--epsilon must be a positive number"},
+        {kSlider + " --set RI --sigma 0.1 --epsilon 2" + out, "--epsilon must be below 1"},
+        {kSlider + " --set forward --sigma 0.1 --max-points 3" + out, "--max-points needs --points FILE"},
         {kSlider + " --set forward --sigma 0.1 --threads -1" + out, "--threads must be at least 1"},
         {kSlider + " --set forward --sigma abc" + out, "sigma"},
         {kSlider + " --set forward --sigma 0.1 --plot yA --svg " + dir + "/p.svg" + out, "2 or 3 comma-separated names"},
