@@ -210,6 +210,15 @@ namespace singularis::mechanisms
 
     void YamlReader::fail(const YAML::Node &node, const std::string &message, int columnOffset) const
     {
+        // An empty value (`key:` with nothing after it) has the mark of the next token, often on
+        // the next line: point at its key instead.
+        if (node.IsNull())
+            for (const auto &[value, key] : emptyValues_)
+                if (value.is(node))
+                {
+                    const YAML::Mark at = key.Mark();
+                    throw InputError(file_, at.line + 1, at.column + 1, message + " (the value of '" + key.Scalar() + "' is empty)");
+                }
         const YAML::Mark mark = node.Mark();
         if (mark.is_null())
             throw InputError(file_, 0, 0, message);
@@ -222,6 +231,8 @@ namespace singularis::mechanisms
         for (const auto &kv : map)
         {
             const std::string key = kv.first.Scalar();
+            if (kv.second.IsNull())
+                emptyValues_.emplace_back(kv.second, kv.first);
             if (!seen.insert(key).second)
                 fail(kv.first, "key '" + key + "' is given twice in " + what);
             if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())

@@ -33,6 +33,7 @@ namespace
         {"unknown-symbol.yaml", "unknown symbol"},
         {"folded-expression.yaml", "in equation 2 'x^2 + y^2 = 1 + bar': unknown symbol 'bar'", 9, 5},
         {"escaped-expression.yaml", "in equation 2 'x^2 + y^2 = 1 +   bar': unknown symbol 'bar'", 9, 5},
+        {"empty-value.yaml", "expected 'equations' as a list [a, b, ...] (the value of 'equations' is empty)", 7, 1},
         {"later-constant.yaml", "unknown symbol 'L2': it is defined later, at line 7, and a constant may use only the constants above it", 6, 10},
         {"expression-syntax.yaml", "expected"},
         {"missing-name.yaml", "needs the key 'name'"},

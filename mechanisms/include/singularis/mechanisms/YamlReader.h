@@ -73,6 +73,9 @@ namespace singularis::mechanisms
     private:
         std::string file_;
         std::map<std::string, double> constants_;
+        /** The empty values (and their keys) of the maps checkKeys has seen: errors about them
+            point at the key. */
+        mutable std::vector<std::pair<YAML::Node, YAML::Node>> emptyValues_;
         /** While readConstants runs: the constants below the one being read, by name. */
         std::map<std::string, YAML::Node> laterConstants_;
     };
