@@ -153,12 +153,17 @@ namespace singularis::benchmarking
             if (pdef->hasExactSolution())
             {
                 // OMPL's raw (or simplified) paths are sparse: check and measure the dense geodesic,
-                // states at most δ apart (a path that is dense already is left as it is).
+                // states at most δ apart. On a path that is dense already, the constrained space's
+                // interpolation returns an end of each short geodesic: those repeats are dropped.
                 ompl::geometric::PathGeometric path(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
                 path.interpolate();
                 RunPath dense{name, index, path.length(), {}};
                 for (const ompl::base::State *s : path.getStates())
-                    dense.states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+                {
+                    const auto &x = *s->as<ompl::base::ConstrainedStateSpace::StateType>();
+                    if (dense.states.empty() || x != dense.states.back())
+                        dense.states.emplace_back(x);
+                }
                 const auto *goal = pdef->getGoal()->as<ompl::base::GoalRegion>();
                 check = verifyPath(problem, context, dense.states, goal->getThreshold() + 1e-6);
                 run["dense length REAL"] = real(dense.length);

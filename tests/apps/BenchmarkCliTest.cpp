@@ -302,4 +302,8 @@ TEST(BenchmarkCli, SavesTheShortestPathOfEachPlannerFromStartToGoal)
     EXPECT_NEAR(states.back()[1], 4.325, 1e-9);
     for (const auto &x : states)  // on the sinusoid: q1 = α cos(β (q2² + q3²))
         EXPECT_NEAR(x[0], 0.5 * std::cos(0.25 * (x[1] * x[1] + x[2] * x[2])), 1e-8);
+    // No state twice in a row: the atlas path is dense already, and OMPL's interpolation of it
+    // repeated every state.
+    for (std::size_t i = 1; i < states.size(); ++i)
+        EXPECT_NE(states[i], states[i - 1]) << "state " << i;
 }
