@@ -126,6 +126,8 @@ namespace singularis::benchmarking
 
     BenchmarkConfig loadBenchmarkConfig(const std::string &path, const plugins::PluginRegistry &registry)
     {
+        if (std::filesystem::is_directory(path))
+            throw mechanisms::InputError(path, 0, 0, "is a folder, not a benchmark config (.cfg or .yaml)");
         const std::string extension = std::filesystem::path(path).extension().string();
         const std::vector<ConfigEntry> entries =
             extension == ".yaml" || extension == ".yml" ? yamlEntries(path) : readIniFile(path);
@@ -235,6 +237,8 @@ namespace singularis::benchmarking
         if (!world)
             throw mechanisms::InputError(path, 0, 0, "expected 'world' (the YAML problem file) in [problem]");
         c.world = (std::filesystem::path(path).parent_path() / world->value).lexically_normal().string();
+        if (std::filesystem::is_directory(c.world))
+            fail(*world, path, "the world file '" + world->value + "' (" + c.world + ") is a folder, not a YAML problem file");
         if (world->value.empty() || !std::filesystem::is_regular_file(c.world))
             fail(*world, path, "the world file '" + world->value + "' (" + c.world + ") does not exist");
         if (c.planners.empty())

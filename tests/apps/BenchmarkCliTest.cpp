@@ -226,6 +226,15 @@ TEST(BenchmarkCli, CountsSeedsAndListsAreCheckedBeforeAnyRun)
     EXPECT_EQ(start.status, 2);
     EXPECT_EQ(start.err, dir + "/start.cfg:3:1: the start configuration has q2 = 99, outside its range [-5, 5] (with q2 given "
                                 "here; at " + kWorld + ":17:10)\n");
+    // Folders for files are told as such.
+    std::ofstream(dir + "/folder-world.cfg") << "[problem]\nworld = " << dir << "\n[planner]\nrrtconnect=\n";
+    const auto folderWorld = runCli("benchmark " + dir + "/folder-world.cfg");
+    EXPECT_EQ(folderWorld.status, 2);
+    EXPECT_NE(folderWorld.err.find(") is a folder, not a YAML problem file"), std::string::npos) << folderWorld.err;
+    fs::create_directories(dir + "/folder.cfg");
+    const auto folderConfig = runCli("benchmark " + dir + "/folder.cfg");
+    EXPECT_EQ(folderConfig.status, 2);
+    EXPECT_EQ(folderConfig.err, dir + "/folder.cfg: is a folder, not a benchmark config (.cfg or .yaml)\n");
     // A state space given twice ran each planner twice in one experiment.
     std::ofstream(dir + "/twice.cfg") << "[problem]\nworld = " << kWorld << "\nstatespace = atlas, atlas\n[planner]\nrrtconnect=\n";
     const auto twice = runCli("benchmark " + dir + "/twice.cfg");
