@@ -1,6 +1,12 @@
 #include "singularis/planners/PlanningContext.h"
 
+#include <cmath>
+#include <cstdlib>
+#include <optional>
 #include <stdexcept>
+
+#include <boost/algorithm/string/classification.hpp>
+#include <boost/algorithm/string/split.hpp>
 
 #include <ompl/base/ConstrainedSpaceInformation.h>
 #include <ompl/base/spaces/constraint/AtlasStateSpace.h>
@@ -152,6 +158,32 @@ namespace singularis::planners
             if (!accepted)
                 throw mechanisms::InputError(file, p.line, p.column,
                                              "planner " + planner.getName() + " rejects '" + p.value + "' for '" + p.name + "'");
+            // OMPL's setters take what they are given, or truncate it (an integer parameter), and a
+            // value below the parameter's range is replaced at setup (a negative range): both are
+            // errors here, as is a fraction (range 0 to 1) above 1.
+            const auto number = [](const std::string &text) -> std::optional<double> {
+                char *end = nullptr;
+                const double v = std::strtod(text.c_str(), &end);
+                return !text.empty() && end == text.c_str() + text.size() ? std::optional<double>(v) : std::nullopt;
+            };
+            const std::optional<double> given = number(p.value);
+            std::string stored;
+            planner.params().getParam(p.name, stored);
+            const std::optional<double> kept = number(stored);
+            if (given && kept && std::abs(*given - *kept) > 1e-3 * std::max(1e-12, std::abs(*given)))  // not a rounding
+                throw mechanisms::InputError(file, p.line, p.column, "planner " + planner.getName() + " would take " + stored +
+                                                                         " for '" + p.name + "', not '" + p.value + "'");
+            std::vector<std::string> bounds;
+            const std::string suggestion = planner.params()[p.name].getRangeSuggestion();
+            boost::algorithm::split(bounds, suggestion, boost::algorithm::is_any_of(":"));
+            if (given && bounds.size() == 3)
+            {
+                const std::optional<double> lo = number(bounds[0]), hi = number(bounds[2]);
+                if ((lo && *given < *lo) || (lo && hi && *lo == 0.0 && *hi == 1.0 && *given > 1.0))
+                    throw mechanisms::InputError(file, p.line, p.column,
+                                                 "planner " + planner.getName() + "'s '" + p.name + "' must lie in its range " +
+                                                     bounds[0] + " to " + bounds[2] + ", not " + p.value);
+            }
         }
     }
 }

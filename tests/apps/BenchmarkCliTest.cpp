@@ -226,6 +226,17 @@ TEST(BenchmarkCli, CountsSeedsAndListsAreCheckedBeforeAnyRun)
     EXPECT_EQ(start.status, 2);
     EXPECT_EQ(start.err, dir + "/start.cfg:3:1: the start configuration has q2 = 99, outside its range [-5, 5] (with q2 given "
                                 "here; at " + kWorld + ":17:10)\n");
+    // Values OMPL would replace at setup, truncate or never meet: errors at their line.
+    for (const auto &[line, message] :
+         {std::pair<std::string, std::string>{"rrtconnect=\nrrtconnect.range = -5", "planner RRTConnect's 'range' must lie in its range 0. to 10000., not -5"},
+          {"prm=\nprm.max_nearest_neighbors = 2.7", "planner PRM would take 2 for 'max_nearest_neighbors', not '2.7'"},
+          {"rrt=\nrrt.goal_bias = 2", "planner RRT's 'goal_bias' must lie in its range 0. to 1., not 2"}})
+    {
+        std::ofstream(dir + "/param.cfg") << "[problem]\nworld = " << kWorld << "\n[planner]\n" << line << "\n";
+        const auto r = runCli("benchmark " + dir + "/param.cfg");
+        EXPECT_EQ(r.status, 2) << line;
+        EXPECT_EQ(r.err, dir + "/param.cfg:5:1: " + message + "\n") << line;
+    }
     // Folders for files are told as such.
     std::ofstream(dir + "/folder-world.cfg") << "[problem]\nworld = " << dir << "\n[planner]\nrrtconnect=\n";
     const auto folderWorld = runCli("benchmark " + dir + "/folder-world.cfg");
