@@ -479,16 +479,33 @@ namespace singularis::apps
             report.solveSeconds = atlasPlanner->solveSeconds();
         }
         report.charts = chartCount(*run.planner, *context.setup);
+        report.status = planStatus(status, *run.planner);
+        report.failure = planFailure(status, *run.planner);
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
             ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
             if (!benchmarking::ownsItsAtlas(registeredPlannerName(plannerName)))
                 path.interpolate();  // OMPL: the dense geodesic, states about delta apart
-            for (const ompl::base::State *s : path.getStates())
-                report.states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
+            // OMPL's planners check their motions, and some (PRM, the KPIECEs on the projected
+            // space) return paths whose dense geodesic leaves the valid set (an obstacle): every
+            // state is checked, and such a path is not a solution.
+            const ompl::base::SpaceInformationPtr &si = context.setup->getSpaceInformation();
+            std::size_t invalid = 0, first = 0;
+            for (std::size_t k = 0; k < path.getStateCount(); ++k)
+                if (!si->isValid(path.getState(k)) && invalid++ == 0)
+                    first = k;
+            if (invalid > 0)
+            {
+                std::cerr << "plan: " << plannerName << " returned a path with " << invalid << " of " << path.getStateCount()
+                          << " states invalid (the first: state " << first
+                          << "; a collision, or outside the domain): it is not reported as solved\n";
+                report.status = "failed";
+                report.failure = "invalid_path";
+            }
+            else
+                for (const ompl::base::State *st : path.getStates())
+                    report.states.emplace_back(*st->as<ompl::base::ConstrainedStateSpace::StateType>());
         }
-        report.status = planStatus(status, *run.planner);
-        report.failure = planFailure(status, *run.planner);
         report.interrupted = interrupt && interrupt->load() && report.status == "timeout";
         if (report.status == "timeout")
             report.stoppedBy = stopCause(*run.planner, report.interrupted);

@@ -770,6 +770,44 @@ TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
     EXPECT_NEAR(j["states"].back()["sigma"].get<double>(), -3.0, 1e-6);
 }
 
+TEST(PlanCli, AnOmplPathThroughAnObstacleIsNotReportedAsSolved)
+{
+    // KPIECE1 on the projected space checks its motions, but the dense geodesic of its path cut
+    // the box blockA (clearance -0.125), and path.json said "solved". Now every state of the path
+    // is checked: a path kept as solved clears the box, analytically.
+    const std::string file = std::string(SINGULARIS_TEST_DATA_DIR) + "/five-bar-obstacle.yaml", out = scratch("kpiece.json");
+    const CliRun r = runCli("plan " + file + " --planner ompl:KPIECE1 --seed 1 --out " + out);
+    const nlohmann::json j = readJson(out);
+    if (j["status"] == "failed")
+    {
+        EXPECT_EQ(r.status, 1);
+        EXPECT_EQ(j["failure"], "invalid_path");
+        EXPECT_TRUE(j["states"].empty());
+        EXPECT_NE(r.err.find("returned a path with"), std::string::npos) << r.err;
+        return;
+    }
+    ASSERT_EQ(j["status"], "solved") << r.err;
+    const auto boxClearance = [](double x0, double y0, double x1, double y1) {  // of the segment, to blockA
+        double best = 1e9;
+        for (int i = 0; i <= 400; ++i)
+        {
+            const double x = x0 + (x1 - x0) * i / 400.0, y = y0 + (y1 - y0) * i / 400.0;
+            const double dx = std::abs(x - 1.0) - 0.1, dy = std::abs(y - 2.25) - 0.1;
+            best = std::min(best, dx < 0 && dy < 0 ? std::max(dx, dy) : std::hypot(std::max(dx, 0.0), std::max(dy, 0.0)));
+        }
+        return best - 0.03;  // the capsules' radius
+    };
+    for (const auto &st : j["states"])
+    {
+        const double a1 = st["A1"].get<double>(), a2 = st["A2"].get<double>();
+        const double px = st["out.x"].get<double>(), py = st["out.y"].get<double>();
+        const double b1x = 1.2 * std::cos(a1), b1y = 1.2 * std::sin(a1), b2x = 2.0 + std::cos(a2), b2y = std::sin(a2);
+        EXPECT_GT(std::min({boxClearance(0, 0, b1x, b1y), boxClearance(b1x, b1y, px, py), boxClearance(2.0, 0, b2x, b2y),
+                            boxClearance(b2x, b2y, px, py)}),
+                  0.0) << st;
+    }
+}
+
 TEST(PlanCli, PlannerNamesAreMatchedInAnyLetterCaseAsInBenchmarkConfigs)
 {
     const std::string out = scratch("case.json");
