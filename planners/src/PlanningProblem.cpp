@@ -39,9 +39,13 @@ namespace singularis::planners
             std::map<std::string, double> fixed = given;
             for (const auto &[name, value] : p.fixed)
             {
-                if (given.count(name))
-                    in.fail(node, "'" + name + "' is both in '" + what + "' and in 'fixed'");
-                fixed[name] = value;
+                if (given.count(name) && std::abs(given.at(name) - value) > 1e-12 * std::max(1.0, std::abs(value)))
+                {
+                    std::ostringstream message;
+                    message << "'" << name << "' is " << given.at(name) << " in '" << what << "' but " << value << " in 'fixed'";
+                    in.fail(node, message.str());
+                }
+                fixed[name] = value;  // a value repeated from 'fixed' is the same constraint
             }
             mechanisms::Configuration c;
             try

@@ -770,6 +770,22 @@ TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
     EXPECT_NEAR(j["states"].back()["sigma"].get<double>(), -3.0, 1e-6);
 }
 
+TEST(PlanCli, AStartMayRepeatAFixedCoordinateWithTheSameValue)
+{
+    // As documented (a hexapod's may not): out.theta = 0 in the start and in 'fixed' of the 3-RRR.
+    std::string text = readText(singularis::test::modelPath("three-rrr-plan"));
+    const std::string from = "start: {out.x: 0.4, out.y: 0.6}";
+    ASSERT_NE(text.find(from), std::string::npos);
+    const std::string same = scratch("fixed-same.yaml"), other = scratch("fixed-other.yaml"), out = scratch("fixed.json");
+    std::ofstream(same) << std::string(text).replace(text.find(from), from.size(), "start: {out.x: 0.4, out.y: 0.6, out.theta: 0}");
+    std::ofstream(other) << std::string(text).replace(text.find(from), from.size(), "start: {out.x: 0.4, out.y: 0.6, out.theta: 0.1}");
+    const CliRun r = runCli("check " + same);
+    EXPECT_EQ(r.status, 0) << r.err;
+    const CliRun bad = runCli("check " + other);
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("'out.theta' is 0.1 in 'start' but 0 in 'fixed'"), std::string::npos) << bad.err;
+}
+
 TEST(PlanCli, AnOmplPathThroughAnObstacleIsNotReportedAsSolved)
 {
     // KPIECE1 on the projected space checks its motions, but the dense geodesic of its path cut
