@@ -465,13 +465,20 @@ namespace singularis::apps
                   << context.constraint->getManifoldDimension() << " in R^" << context.constraint->getAmbientDimension()
                   << "), time limit " << timeLimit << " s\n";
 
+        PlanReport &report = run.report;
+        report.planner = plannerName;
+        // Each component of M keeps the sign of the watched determinant (Sect. 5.2): a goal of the
+        // other sign is in another component. The planner still runs (an atlas planner proves it by
+        // closing its atlas, OMPL's run to their limit), but the reason is told first.
+        if (context.branch != 0 &&
+            context.constraint->determinant(context.constraint->configuration(context.goal)) * context.branch < 0)
+            std::cerr << "plan: note: the start and the goal have opposite signs of the watched determinant: every path "
+                         "between them crosses the singularity locus, so none avoids it (Sect. 5.2)\n";
         ompl::base::PlannerTerminationCondition ptc = planners::timeLimitCondition(timeLimit);
         if (interrupt)
             ptc = ompl::base::plannerOrTerminationCondition(
                 ptc, ompl::base::PlannerTerminationCondition([interrupt] { return interrupt->load(); }));
         const ompl::base::PlannerStatus status = planners::solveUntil(*context.setup, *context.constraint, ptc);
-        PlanReport &report = run.report;
-        report.planner = plannerName;
         report.seconds = context.setup->getLastPlanComputationTime();
         if (atlasPlanner)
         {

@@ -247,12 +247,18 @@ TEST(PlanCli, ANoPathWhoseAtlasCouldNotExpandSaysSo)
               std::string::npos)
         << r.err;
 
-    // A closed atlas without them says nothing more (Example 1 across the singularity locus).
+    // A closed atlas without them has no such note (Example 1 across the singularity locus); it
+    // is told why instead: the start and goal have opposite signs of det L_y.
     const std::string closed = scratch("disconnected-note.json");
     const CliRun d = runCli("plan " + singularis::test::modelPath("three-rrr-disconnected") + " --out " + closed);
     EXPECT_EQ(readJson(closed)["status"], "no_path");
     EXPECT_EQ(readJson(closed)["failed_expansions"], 0);
-    EXPECT_EQ(d.err.find("plan: note:"), std::string::npos) << d.err;
+    EXPECT_EQ(d.err.find("plan: note: the atlas closed"), std::string::npos) << d.err;
+    EXPECT_NE(d.err.find("plan: note: the start and the goal have opposite signs of the watched determinant"),
+              std::string::npos) << d.err;
+    // A query within one component has neither.
+    const CliRun same = runCli("plan " + singularis::test::modelPath("sinusoid-plan") + " --out " + closed);
+    EXPECT_EQ(same.err.find("plan: note:"), std::string::npos) << same.err;
 }
 
 TEST(PlanCli, TheDefaultMemoryBoundFollowsTheProcesssAddressSpaceLimit)
