@@ -470,10 +470,33 @@ namespace singularis::apps
         // Each component of M keeps the sign of the watched determinant (Sect. 5.2): a goal of the
         // other sign is in another component. The planner still runs (an atlas planner proves it by
         // closing its atlas, OMPL's run to their limit), but the reason is told first.
-        if (context.branch != 0 &&
-            context.constraint->determinant(context.constraint->configuration(context.goal)) * context.branch < 0)
+        const bool otherComponent =
+            context.branch != 0 &&
+            context.constraint->determinant(context.constraint->configuration(context.goal)) * context.branch < 0;
+        if (otherComponent)
             std::cerr << "plan: note: the start and the goal have opposite signs of the watched determinant: every path "
                          "between them crosses the singularity locus, so none avoids it (Sect. 5.2)\n";
+        // A start or goal that the validity checkers reject (a collision, a box set) fails at once,
+        // whatever the planner (OMPL's would run to their limit on an invalid goal).
+        const ompl::base::SpaceInformationPtr &si = context.setup->getSpaceInformation();
+        for (const auto &[x, what, failure] : {std::make_tuple(&context.start, "start", "invalid_start"),
+                                               std::make_tuple(&context.goal, "goal", "invalid_goal")})
+        {
+            if (otherComponent && std::string(what) == "goal")
+                continue;  // the atlas closes without it: no_path
+            ompl::base::State *state = si->allocState();
+            state->as<ompl::base::ConstrainedStateSpace::StateType>()->copy(*x);
+            const bool valid = si->isValid(state);
+            si->freeState(state);
+            if (!valid)
+            {
+                std::cerr << "plan: the " << what << " is not valid: a collision, a box set of the file's 'validity', or "
+                          << "outside the domain (`singularis validity` tells which)\n";
+                report.status = "failed";
+                report.failure = failure;
+                return run;
+            }
+        }
         ompl::base::PlannerTerminationCondition ptc = planners::timeLimitCondition(timeLimit);
         if (interrupt)
             ptc = ompl::base::plannerOrTerminationCondition(

@@ -776,6 +776,29 @@ TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
     EXPECT_NEAR(j["states"].back()["sigma"].get<double>(), -3.0, 1e-6);
 }
 
+TEST(PlanCli, AStartOrGoalInCollisionFailsAtOnceWithEveryPlanner)
+{
+    // The ball moved onto the goal's links (or the start's): the atlas planner reported no_path
+    // after 158 charts, RRTConnect ran to its time limit.
+    const std::string model = readText(std::string(SINGULARIS_TEST_DATA_DIR) + "/five-bar-obstacle.yaml");
+    const std::string from = "pose: {xyz: [0.9, 0.5, 0.1]}";
+    ASSERT_NE(model.find(from), std::string::npos);
+    for (const auto &[to, failure] : {std::pair<std::string, std::string>{"pose: {xyz: [0.6, 1.2, 0.1]}", "invalid_goal"},
+                                      {"pose: {xyz: [-0.3, 1.3, 0.1]}", "invalid_start"}})
+    {
+        const std::string file = scratch("ball-" + failure + ".yaml"), out = scratch("ball.json");
+        std::ofstream(file) << std::string(model).replace(model.find(from), from.size(), to);
+        for (const std::string planner : {"atlas_astar", "ompl:RRTConnect"})
+        {
+            const CliRun r = runCli("plan " + file + " --planner " + planner + " --time-limit 5 --out " + out);
+            EXPECT_EQ(r.status, 1) << planner << "\n" << r.err;
+            EXPECT_EQ(readJson(out)["status"], "failed") << planner;
+            EXPECT_EQ(readJson(out)["failure"], failure) << planner;
+            EXPECT_EQ(readJson(out)["charts"], 0) << planner;
+        }
+    }
+}
+
 TEST(PlanCli, AStartMayRepeatAFixedCoordinateWithTheSameValue)
 {
     // As documented (a hexapod's may not): out.theta = 0 in the start and in 'fixed' of the 3-RRR.
