@@ -82,7 +82,7 @@ namespace singularis::apps
             for (const ompl::base::State *s : path.getStates())
                 states.emplace_back(*s->as<ompl::base::ConstrainedStateSpace::StateType>());
         }
-        const bool interrupted = interrupt.load() && json["status"] == "timeout";
+        const bool interrupted = interrupt.load();  // also when an optimising planner had a path
         json["planner"] = plannerName;
         json["mechanism"] = problem.file.name;
 
@@ -139,7 +139,7 @@ namespace singularis::apps
         json["charts"] = chartCount(*planner, *context.setup);
         json["time_s"] = context.setup->getLastPlanComputationTime();
         json["interrupted"] = interrupted;
-        const std::string stoppedBy = json["status"] == "timeout" ? stopCause(*planner, interrupted) : std::string();
+        const std::string stoppedBy = json["status"] == "timeout" || interrupted ? stopCause(*planner, interrupted) : std::string();
         json["stopped_by"] = stoppedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(stoppedBy);
         json["failure"] = failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(failure);
         json["failed_expansions"] = failedExpansionsJson(atlasPlanner ? atlasPlanner->atlas() : nullptr, json["status"]);

@@ -421,7 +421,10 @@ namespace singularis::apps
     void showProgress(ompl::base::Planner &planner)
     {
         if (auto *atlasPlanner = dynamic_cast<planners::AtlasPlanner *>(&planner))
-            atlasPlanner->setProgressCallback([atlasPlanner](std::size_t charts, double seconds) {
+            atlasPlanner->setProgressCallback([atlasPlanner, last = -1.0](std::size_t charts, double seconds) mutable {
+                if (last >= 0.0 && seconds - last < 0.5)  // fast small atlases: at most two lines a second
+                    return;
+                last = seconds;
                 const planners::Atlas *atlas = atlasPlanner->atlas();
                 std::cerr << "plan: " << charts << " charts, " << seconds << " s, "
                           << std::lround(atlas ? static_cast<double>(atlas->memoryBytes()) / planners::AtlasPlanner::kMegabyte : 0.0)
@@ -536,8 +539,10 @@ namespace singularis::apps
                 for (const ompl::base::State *st : path.getStates())
                     report.states.emplace_back(*st->as<ompl::base::ConstrainedStateSpace::StateType>());
         }
-        report.interrupted = interrupt && interrupt->load() && report.status == "timeout";
-        if (report.status == "timeout")
+        // Ctrl-C also ends an optimising planner (PRMstar) that had a path: it is then solved, and
+        // interrupted all the same.
+        report.interrupted = interrupt && interrupt->load();
+        if (report.status == "timeout" || report.interrupted)
             report.stoppedBy = stopCause(*run.planner, report.interrupted);
         return run;
     }

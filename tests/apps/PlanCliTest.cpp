@@ -497,35 +497,48 @@ TEST(DemoCli, SinusoidSingularitiesAndAPathAroundThemInOnePicture)
 
 TEST(PlanCli, CtrlCStopsThePlannerAndStillWritesThePathFile)
 {
-    // RRTConnect never connects the two singularity-free components of three-rrr-disconnected;
-    // Ctrl-C once planning has started (the "time limit" line) ends it with status timeout.
-    const std::string out = scratch("interrupted.json"), err = scratch("interrupted.err");
-    const std::string model = singularis::test::modelPath("three-rrr-disconnected");
-    const pid_t child = fork();
-    ASSERT_GE(child, 0);
-    if (child == 0)
-    {
-        if (!std::freopen(err.c_str(), "w", stderr))
-            std::_Exit(126);
-        execl(SINGULARIS_CLI, SINGULARIS_CLI, "plan", model.c_str(), "--planner", "ompl:RRTConnect", "--time-limit", "120",
-              "--out", out.c_str(), static_cast<char *>(nullptr));
-        std::_Exit(127);
-    }
-    const auto started = std::chrono::steady_clock::now();
-    while (readText(err).find("time limit") == std::string::npos &&
-           std::chrono::steady_clock::now() - started < std::chrono::seconds(60))
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    kill(child, SIGINT);
-    int status = 0;
-    ASSERT_EQ(waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFEXITED(status)) << readText(err);
-    EXPECT_EQ(WEXITSTATUS(status), 130);
-    const nlohmann::json j = readJson(out);
+    // Runs `plan MODEL --planner PLANNER` and sends Ctrl-C `wait` after planning has started (the
+    // "time limit" line); returns path.json, the exit code checked.
+    const auto interrupted = [](const std::string &model, const char *planner, std::chrono::milliseconds wait) {
+        const std::string out = scratch("interrupted.json"), err = scratch("interrupted.err");
+        std::filesystem::remove(err);
+        const pid_t child = fork();
+        EXPECT_GE(child, 0);
+        if (child == 0)
+        {
+            if (!std::freopen(err.c_str(), "w", stderr))
+                std::_Exit(126);
+            execl(SINGULARIS_CLI, SINGULARIS_CLI, "plan", model.c_str(), "--planner", planner, "--time-limit", "120",
+                  "--out", out.c_str(), static_cast<char *>(nullptr));
+            std::_Exit(127);
+        }
+        const auto started = std::chrono::steady_clock::now();
+        while (readText(err).find("time limit") == std::string::npos &&
+               std::chrono::steady_clock::now() - started < std::chrono::seconds(60))
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        std::this_thread::sleep_for(wait);
+        kill(child, SIGINT);
+        int status = 0;
+        EXPECT_EQ(waitpid(child, &status, 0), child);
+        EXPECT_TRUE(WIFEXITED(status)) << readText(err);
+        EXPECT_EQ(WEXITSTATUS(status), 130) << planner;
+        return readJson(out);
+    };
+    // RRTConnect never connects the two singularity-free components of three-rrr-disconnected:
+    // Ctrl-C ends it with status timeout.
+    const nlohmann::json j =
+        interrupted(singularis::test::modelPath("three-rrr-disconnected"), "ompl:RRTConnect", std::chrono::milliseconds(200));
     EXPECT_EQ(j["status"], "timeout");
     EXPECT_TRUE(j["interrupted"].get<bool>());
     EXPECT_EQ(j["stopped_by"], "interrupt");
     EXPECT_LT(j["time_s"].get<double>(), 60.0);
+    // PRMstar optimises until stopped: Ctrl-C ends it with its path, solved, and interrupted all
+    // the same (it said "interrupted": false, exit code 0).
+    const nlohmann::json p = interrupted(singularis::test::modelPath("sinusoid-plan"), "ompl:PRMstar", std::chrono::milliseconds(1500));
+    EXPECT_EQ(p["status"], "solved");
+    EXPECT_FALSE(p["states"].empty());
+    EXPECT_TRUE(p["interrupted"].get<bool>());
+    EXPECT_EQ(p["stopped_by"], "interrupt");
 }
 
 TEST(PlanCli, HexacraneSphereTaskIsSolvedAndEveryStateVerified)  // Sect. 6.4.2
