@@ -473,6 +473,12 @@ namespace singularis::apps
         // Each component of M keeps the sign of the watched determinant (Sect. 5.2): a goal of the
         // other sign is in another component. The planner still runs (an atlas planner proves it by
         // closing its atlas, OMPL's run to their limit), but the reason is told first.
+        const bool ours = benchmarking::ownsItsAtlas(registeredPlannerName(plannerName));
+        if (!ours && problem.clearancePenalty)
+            std::cerr << "plan: note: 'collision_penalty' weights the costs of the atlas planners only; " << plannerName
+                      << " plans without it\n";
+        if (ours && problem.file.root["planning"]["space"])
+            std::cerr << "plan: note: 'space' is for OMPL's planners; " << plannerName << " plans on its own atlas\n";
         const bool otherComponent =
             context.branch != 0 &&
             context.constraint->determinant(context.constraint->configuration(context.goal)) * context.branch < 0;
@@ -517,7 +523,7 @@ namespace singularis::apps
         if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
         {
             ompl::geometric::PathGeometric path = context.setup->getSolutionPath();
-            if (!benchmarking::ownsItsAtlas(registeredPlannerName(plannerName)))
+            if (!ours)
                 path.interpolate();  // OMPL: the dense geodesic, states about delta apart
             // OMPL's planners check their motions, and some (PRM, the KPIECEs on the projected
             // space) return paths whose dense geodesic leaves the valid set (an obstacle): every

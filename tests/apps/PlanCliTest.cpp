@@ -789,6 +789,29 @@ TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
     EXPECT_NEAR(j["states"].back()["sigma"].get<double>(), -3.0, 1e-6);
 }
 
+TEST(PlanCli, KeysThePlannerDoesNotUseAreToldNotIgnoredSilently)
+{
+    const std::string out = scratch("ignored.json");
+    std::string obstacle = readText(singularis::test::modelPath("three-rrr-obstacle"));
+    const std::string plot = "  plot:";
+    ASSERT_NE(obstacle.find(plot), std::string::npos);
+    const std::string penalty = scratch("penalty.yaml");
+    std::ofstream(penalty) << obstacle.replace(obstacle.find(plot), plot.size(), "  collision_penalty: {weight: 20, clearance: 0.2}\n" + plot);
+    const CliRun r = runCli("plan " + penalty + " --planner ompl:RRTConnect --time-limit 1 --out " + out);
+    EXPECT_NE(r.err.find("plan: note: 'collision_penalty' weights the costs of the atlas planners only; ompl:RRTConnect "
+                         "plans without it"),
+              std::string::npos) << r.err;
+    std::string text = readText(singularis::test::modelPath("sinusoid-plan"));
+    const std::string from = "  r: 0.25\n";
+    ASSERT_NE(text.find(from), std::string::npos);
+    const std::string file = scratch("space-atlas.yaml");
+    std::ofstream(file) << text.replace(text.find(from), from.size(), from + "  space: atlas\n");
+    const CliRun a = runCli("plan " + file + " --planner atlas_gbf --out " + out);
+    EXPECT_EQ(a.status, 0) << a.err;
+    EXPECT_NE(a.err.find("plan: note: 'space' is for OMPL's planners; atlas_gbf plans on its own atlas"), std::string::npos)
+        << a.err;
+}
+
 TEST(PlanCli, AStartOrGoalInCollisionFailsAtOnceWithEveryPlanner)
 {
     // The ball moved onto the goal's links (or the start's): the atlas planner reported no_path
