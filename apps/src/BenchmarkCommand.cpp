@@ -175,8 +175,8 @@ namespace singularis::apps
         }
         if (fs::is_directory(config.output))  // with several spaces its name would get -SPACE.log
             throw UsageError{"cannot write the log '" + config.output + "': it is a folder"};
-        if (config.runCount == 0 || !(config.timeLimit > 0.0))
-            throw UsageError{"--run-count and --time-limit must be positive\n" + usage};
+        if (!(config.timeLimit > 0.0) || !std::isfinite(config.timeLimit))  // as the config's time_limit
+            throw UsageError{"--time-limit must be a positive, finite number of seconds\n" + usage};
 
         ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
         ompl::RNG::setSeed(config.seed);  // before any planner draws a number
@@ -307,8 +307,8 @@ namespace singularis::apps
         const unsigned runCount = positiveInteger(vm, "run-count", usage);
         const unsigned seed = positiveInteger(vm, "seed", usage);
         const double timeLimit = vm["time-limit"].as<double>();
-        if (runCount == 0 || !(timeLimit > 0.0))
-            throw UsageError{"--run-count and --time-limit must be positive\n" + usage};
+        if (!(timeLimit > 0.0) || !std::isfinite(timeLimit))
+            throw UsageError{"--time-limit must be a positive, finite number of seconds\n" + usage};
         const plugins::PluginRegistry registry = pluginRegistry(vm["plugin-dir"].as<std::vector<std::string>>());
         const fs::path folder = vm["problems"].as<std::string>(), out = vm["out"].as<std::string>();
         if (!fs::is_directory(folder))

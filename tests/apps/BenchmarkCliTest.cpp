@@ -203,6 +203,9 @@ TEST(BenchmarkCli, CountsSeedsAndListsAreCheckedBeforeAnyRun)
     const Case cases[] = {
         {"benchmark " + dir + "/sine.cfg --run-count -1", "--run-count must be an integer from 1 to 4294967295, not -1"},
         {"benchmark " + dir + "/sine.cfg --run-count 0", "--run-count must be an integer from 1 to 4294967295, not 0"},
+        {"benchmark " + dir + "/sine.cfg --time-limit inf", "--time-limit must be a positive, finite number of seconds"},
+        {"competition " + dir + "/problems --out " + dir + "/out --planners atlas_gbf --time-limit 0",
+         "--time-limit must be a positive, finite number of seconds"},
         {competition + "--planners atlas_gbf --run-count -1", "--run-count must be an integer from 1 to 4294967295, not -1"},
         {competition + "--planners atlas_gbf --seed 0", "--seed must be an integer from 1 to 4294967295, not 0"},
         {competition + "--planners atlas_gbf --seed -1", "--seed must be an integer from 1 to 4294967295, not -1"},
