@@ -35,9 +35,10 @@ namespace singularis::benchmarking
         for (int line = 1; std::getline(in, raw); ++line)
         {
             std::size_t first = 0;
-            const std::string text = trim(raw, &first);
+            // '#' starts a comment anywhere on a line, as in Boost's config files (OMPL.app's).
+            const std::string text = trim(raw.substr(0, raw.find('#')), &first);
             const int column = static_cast<int>(first) + 1;
-            if (text.empty() || text[0] == '#' || text[0] == ';')
+            if (text.empty() || text[0] == ';')
                 continue;
             if (text[0] == '[')
             {

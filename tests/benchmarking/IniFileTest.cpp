@@ -21,7 +21,7 @@ namespace
 
 TEST(IniFile, KeepsBareAndRepeatedKeysInFileOrder)
 {
-    const std::string path = write("ini_ok.cfg", "# comment\n[planner]\nrrtconnect=\n  rrtconnect.range = 0.5 \n\n; other\nrrtconnect=\n[benchmark]\nrun_count=2\n");
+    const std::string path = write("ini_ok.cfg", "# comment\n[planner]\nrrtconnect=\n  rrtconnect.range = 0.5 \n\n; other\nrrtconnect=\n[benchmark] # here\nrun_count=2   # runs\n");
     const auto entries = readIniFile(path);
     ASSERT_EQ(entries.size(), 4u);
     EXPECT_EQ(entries[0].section, "planner");
