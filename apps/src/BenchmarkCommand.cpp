@@ -14,6 +14,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <boost/algorithm/string/classification.hpp>
+#include <boost/algorithm/string/split.hpp>
 #include <boost/program_options.hpp>
 #include <yaml-cpp/yaml.h>
 #include <ompl/util/Console.h>
@@ -336,8 +338,10 @@ namespace singularis::apps
 
         // (planner, space) pairs; everything is checked before the first run.
         std::vector<std::pair<std::string, std::string>> entrants;
-        std::stringstream list(vm["planners"].as<std::string>());
-        for (std::string item; std::getline(list, item, ',');)
+        std::vector<std::string> items;  // an empty item, also after a last ',', is an error
+        if (!vm["planners"].as<std::string>().empty())
+            boost::algorithm::split(items, vm["planners"].as<std::string>(), boost::algorithm::is_any_of(","));
+        for (const std::string &item : items)
         {
             if (item.empty())
                 throw UsageError{"--planners has an empty item in '" + vm["planners"].as<std::string>() + "'\n" + usage};

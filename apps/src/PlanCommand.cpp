@@ -470,15 +470,15 @@ namespace singularis::apps
 
         PlanReport &report = run.report;
         report.planner = plannerName;
-        // Each component of M keeps the sign of the watched determinant (Sect. 5.2): a goal of the
-        // other sign is in another component. The planner still runs (an atlas planner proves it by
-        // closing its atlas, OMPL's run to their limit), but the reason is told first.
         const bool ours = benchmarking::ownsItsAtlas(registeredPlannerName(plannerName));
         if (!ours && problem.clearancePenalty)
             std::cerr << "plan: note: 'collision_penalty' weights the costs of the atlas planners only; " << plannerName
                       << " plans without it\n";
         if (ours && problem.file.root["planning"]["space"])
             std::cerr << "plan: note: 'space' is for OMPL's planners; " << plannerName << " plans on its own atlas\n";
+        // Each component of M keeps the sign of the watched determinant (Sect. 5.2): a goal of the
+        // other sign is in another component. The planner still runs (an atlas planner proves it by
+        // closing its atlas, OMPL's run to their limit), but the reason is told first.
         const bool otherComponent =
             context.branch != 0 &&
             context.constraint->determinant(context.constraint->configuration(context.goal)) * context.branch < 0;
@@ -528,7 +528,6 @@ namespace singularis::apps
             // OMPL's planners check their motions, and some (PRM, the KPIECEs on the projected
             // space) return paths whose dense geodesic leaves the valid set (an obstacle): every
             // state is checked, and such a path is not a solution.
-            const ompl::base::SpaceInformationPtr &si = context.setup->getSpaceInformation();
             std::size_t invalid = 0, first = 0;
             for (std::size_t k = 0; k < path.getStateCount(); ++k)
                 if (!si->isValid(path.getState(k)) && invalid++ == 0)

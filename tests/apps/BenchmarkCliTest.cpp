@@ -212,6 +212,7 @@ TEST(BenchmarkCli, CountsSeedsAndListsAreCheckedBeforeAnyRun)
         {"plan " + kWorld + " --seed -1 --out " + dir + "/p.json", "--seed must be an integer from 1 to 4294967295, not -1"},
         {competition + "--planners ''", "--planners is empty"},
         {competition + "--planners atlas_gbf,,RRTConnect", "--planners has an empty item in 'atlas_gbf,,RRTConnect'"},
+        {competition + "--planners atlas_gbf,", "--planners has an empty item in 'atlas_gbf,'"},
         {competition + "--planners RRTConnect@atlas,atlas_gbf,RRTConnect@atlas", "--planners gives 'RRTConnect@atlas' twice"},
         // A folder or an empty name as the log: several spaces wrote FOLDER-SPACE.log beside it.
         {"benchmark " + dir + "/sine.cfg --output " + dir, "cannot write the log '" + dir + "': it is a folder"},
