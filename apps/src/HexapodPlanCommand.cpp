@@ -139,7 +139,7 @@ namespace singularis::apps
         json["charts"] = chartCount(*planner, *context.setup);
         json["time_s"] = context.setup->getLastPlanComputationTime();
         json["interrupted"] = interrupted;
-        const std::string stoppedBy = json["status"] == "timeout" || interrupted ? stopCause(*planner, interrupted) : std::string();
+        const std::string stoppedBy = stopCause(*planner, json["status"], interrupted);
         json["stopped_by"] = stoppedBy.empty() ? nlohmann::json(nullptr) : nlohmann::json(stoppedBy);
         json["failure"] = failure.empty() ? nlohmann::json(nullptr) : nlohmann::json(failure);
         json["failed_expansions"] = failedExpansionsJson(atlasPlanner ? atlasPlanner->atlas() : nullptr, json["status"]);

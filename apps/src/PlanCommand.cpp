@@ -409,10 +409,12 @@ namespace singularis::apps
         return interrupted ? 130 : status == "timeout" || status == "failed" ? 1 : 0;
     }
 
-    std::string stopCause(const ompl::base::Planner &planner, bool interrupted)
+    std::string stopCause(const ompl::base::Planner &planner, const std::string &status, bool interrupted)
     {
         if (interrupted)
             return "interrupt";
+        if (status != "timeout")
+            return {};
         const auto *atlasPlanner = dynamic_cast<const planners::AtlasPlanner *>(&planner);
         const std::string limit = atlasPlanner ? atlasPlanner->limitReached() : std::string();
         return limit.empty() ? "time_limit" : limit;
@@ -547,8 +549,7 @@ namespace singularis::apps
         // Ctrl-C also ends an optimising planner (PRMstar) that had a path: it is then solved, and
         // interrupted all the same.
         report.interrupted = interrupt && interrupt->load();
-        if (report.status == "timeout" || report.interrupted)
-            report.stoppedBy = stopCause(*run.planner, report.interrupted);
+        report.stoppedBy = stopCause(*run.planner, report.status, report.interrupted);
         return run;
     }
 

@@ -27,8 +27,8 @@ namespace singularis::apps
         double seconds = 0.0;                ///< OMPL's plan computation time
         std::optional<double> searchSeconds; ///< atlas planners: AtlasPlanner::searchSeconds()
         std::optional<double> solveSeconds;  ///< atlas planners: AtlasPlanner::solveSeconds()
-        bool interrupted = false;            ///< stopped by Ctrl-C (status timeout)
-        std::string stoppedBy;               ///< of a timeout: stopCause(); empty otherwise
+        bool interrupted = false;            ///< stopped by Ctrl-C (a timeout, or an optimising planner's path)
+        std::string stoppedBy;               ///< stopCause(): of a timeout or an interrupted run; empty otherwise
         std::string failure;                 ///< of a failed run: planFailure(); empty otherwise
     };
 
@@ -59,9 +59,9 @@ namespace singularis::apps
                             std::size_t charts, const std::string &stoppedBy);
     /** `plan`'s exit code: 130 after Ctrl-C, 1 for timeout and failed, 0 for solved and no_path. */
     int planExitCode(const std::string &status, bool interrupted);
-    /** What stopped a run whose status is timeout: "interrupt" (Ctrl-C), an atlas planner's
-        limit ("max_charts", "max_memory"), else "time_limit". */
-    std::string stopCause(const ompl::base::Planner &planner, bool interrupted);
+    /** What stopped a run: "interrupt" after Ctrl-C (whatever its status); for a timeout, an atlas
+        planner's limit ("max_charts", "max_memory"), else "time_limit"; empty otherwise. */
+    std::string stopCause(const ompl::base::Planner &planner, const std::string &status, bool interrupted);
     /** An atlas planner reports its progress on stderr ("plan: N charts, T s, M MB", the atlas's
         memory last, as AtlasPlanner::setProgressCallback calls it); other planners are left as
         they are. */
