@@ -489,17 +489,12 @@ namespace singularis::apps
                          "between them crosses the singularity locus, so none avoids it (Sect. 5.2)\n";
         // A start or goal that the validity checkers reject (a collision, a box set) fails at once,
         // whatever the planner (OMPL's would run to their limit on an invalid goal).
-        const ompl::base::SpaceInformationPtr &si = context.setup->getSpaceInformation();
         for (const auto &[x, what, failure] : {std::make_tuple(&context.start, "start", "invalid_start"),
                                                std::make_tuple(&context.goal, "goal", "invalid_goal")})
         {
             if (otherComponent && std::string(what) == "goal")
                 continue;  // the atlas closes without it: no_path
-            ompl::base::State *state = si->allocState();
-            state->as<ompl::base::ConstrainedStateSpace::StateType>()->copy(*x);
-            const bool valid = si->isValid(state);
-            si->freeState(state);
-            if (!valid)
+            if (!context.isValid(*x))
             {
                 std::cerr << "plan: the " << what << " is not valid: a collision, a box set of the file's 'validity', or "
                           << "outside the domain (`singularis validity` tells which)\n";
@@ -530,6 +525,7 @@ namespace singularis::apps
             // OMPL's planners check their motions, and some (PRM, the KPIECEs on the projected
             // space) return paths whose dense geodesic leaves the valid set (an obstacle): every
             // state is checked, and such a path is not a solution.
+            const ompl::base::SpaceInformationPtr &si = context.setup->getSpaceInformation();
             std::size_t invalid = 0, first = 0;
             for (std::size_t k = 0; k < path.getStateCount(); ++k)
                 if (!si->isValid(path.getState(k)) && invalid++ == 0)

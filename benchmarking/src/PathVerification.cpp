@@ -4,8 +4,6 @@
 #include <cmath>
 #include <optional>
 
-#include <ompl/base/spaces/constraint/ConstrainedStateSpace.h>
-
 #include "singularis/state_spaces/VelocityDeterminant.h"
 
 namespace singularis::benchmarking
@@ -27,13 +25,10 @@ namespace singularis::benchmarking
         if (states.empty())
             return check;
         bool ok = (states.front() - context.start).norm() <= 1e-6 && (states.back() - context.goal).norm() <= goalTolerance;
-        const ompl::base::SpaceInformationPtr &si = context.setup->getSpaceInformation();
-        ompl::base::State *state = si->allocState();
         for (std::size_t k = 0; k < states.size(); ++k)
         {
             const Eigen::VectorXd &x = states[k];
-            state->as<ompl::base::ConstrainedStateSpace::StateType>()->copy(x);
-            ok = ok && si->isValid(state);  // the file's checkers: collisions, box sets, the domain
+            ok = ok && context.isValid(x);  // the file's checkers: collisions, box sets, the domain
             const Eigen::VectorXd q = c.configuration(x);
             const double residual = c.residual(x);
             check.residualMax = std::max(check.residualMax, std::isfinite(residual) ? residual : INFINITY);
@@ -53,7 +48,6 @@ namespace singularis::benchmarking
             if (k > 0)
                 check.maxStep = std::max(check.maxStep, (x - states[k - 1]).norm());
         }
-        si->freeState(state);
         check.verified = ok && check.maxStep <= 2.0 * problem.delta;
         return check;
     }

@@ -138,6 +138,16 @@ namespace singularis::planners
         return setup.solve(ptc);
     }
 
+    bool PlanningContext::isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const
+    {
+        const ompl::base::SpaceInformationPtr &si = setup->getSpaceInformation();
+        ompl::base::State *state = si->allocState();
+        state->as<ompl::base::ConstrainedStateSpace::StateType>()->copy(x);
+        const bool valid = si->isValid(state);
+        si->freeState(state);
+        return valid;
+    }
+
     void setPlannerParameters(ompl::base::Planner &planner, const std::vector<PlannerParameter> &parameters,
                               const std::string &file)
     {

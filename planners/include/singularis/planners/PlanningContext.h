@@ -41,6 +41,10 @@ namespace singularis::planners
         Eigen::VectorXd start;  ///< x_s in the ambient space
         Eigen::VectorXd goal;
         int branch = 0;         ///< sign of the watched determinant at the start (0 without avoidance)
+
+        /** The space information's validity checker (the file's checkers: collisions, box sets; and
+            D) at the ambient point x. */
+        bool isValid(const Eigen::Ref<const Eigen::VectorXd> &x) const;
     };
 
     /** Builds the constraint with the problem's `fixed` equations, the ambient space over D, the
