@@ -30,15 +30,7 @@ namespace
 
     std::string shell(const std::string &command)
     {
-        std::string out;
-        FILE *pipe = popen(command.c_str(), "r");
-        if (!pipe)
-            return out;
-        char buffer[4096];
-        while (std::fgets(buffer, sizeof buffer, pipe))
-            out += buffer;
-        pclose(pipe);
-        return out;
+        return singularis::test::runShell(command).out;
     }
 
     /** The answer of one SQL query, one row a line, columns separated by '|'. */
