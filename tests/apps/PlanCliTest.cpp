@@ -9,6 +9,8 @@
 #include <string>
 #include <thread>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -35,21 +37,31 @@ namespace
         return (dir / name).string();
     }
 
-    /** A copy of the INRIA hand with small charts (r = 2, epsilon = 1; the file has 10 and 5),
-        whose 6-D A* grows for minutes, and `extra` lines after its time limit. */
-    std::string inriaWithSmallCharts(const std::string &name, const std::string &extra = "")
+    /** The file `source` with text replacements (the first occurrence of each `from`, which must be
+        there), written to the scratch directory as `name`. */
+    std::string modelVariant(const std::string &source, const std::string &name,
+                             const std::vector<std::pair<std::string, std::string>> &replacements)
     {
-        std::string text = readText(singularis::test::modelPath("inria-left-hand"));
-        for (const auto &[from, to] : {std::pair<std::string, std::string>{"  r: 10\n  epsilon: 5\n", "  r: 2\n  epsilon: 1\n"},
-                                       {"  time_limit: 60\n", "  time_limit: 60\n" + extra}})
+        std::string text = readText(source);
+        for (const auto &[from, to] : replacements)
         {
-            EXPECT_NE(text.find(from), std::string::npos) << from;
-            if (text.find(from) != std::string::npos)
-                text.replace(text.find(from), from.size(), to);
+            const auto at = text.find(from);
+            EXPECT_NE(at, std::string::npos) << from;
+            if (at != std::string::npos)
+                text.replace(at, from.size(), to);
         }
         const std::string file = scratch(name);
         std::ofstream(file) << text;
         return file;
+    }
+
+    /** A copy of the INRIA hand with small charts (r = 2, epsilon = 1; the file has 10 and 5),
+        whose 6-D A* grows for minutes, and `extra` lines after its time limit. */
+    std::string inriaWithSmallCharts(const std::string &name, const std::string &extra = "")
+    {
+        return modelVariant(singularis::test::modelPath("inria-left-hand"), name,
+                            {{"  r: 10\n  epsilon: 5\n", "  r: 2\n  epsilon: 1\n"},
+                             {"  time_limit: 60\n", "  time_limit: 60\n" + extra}});
     }
 
     nlohmann::json readJson(const std::string &path)
@@ -61,14 +73,7 @@ namespace
     /** sinusoid-plan.yaml with one text replacement, written to the scratch directory. */
     std::string sinusoidVariant(const std::string &name, const std::string &from, const std::string &to)
     {
-        std::string text = readText(singularis::test::modelPath("sinusoid-plan"));
-        const auto at = text.find(from);
-        EXPECT_NE(at, std::string::npos) << from;
-        if (at != std::string::npos)
-            text.replace(at, from.size(), to);
-        const std::string path = scratch(name + ".yaml");
-        std::ofstream(path) << text;
-        return path;
+        return modelVariant(singularis::test::modelPath("sinusoid-plan"), name + ".yaml", {{from, to}});
     }
 }
 
@@ -792,20 +797,13 @@ TEST(PlanCli, HexapodAnglesAreReportedInMinusPiPi)
 TEST(PlanCli, KeysThePlannerDoesNotUseAreToldNotIgnoredSilently)
 {
     const std::string out = scratch("ignored.json");
-    std::string obstacle = readText(singularis::test::modelPath("three-rrr-obstacle"));
-    const std::string plot = "  plot:";
-    ASSERT_NE(obstacle.find(plot), std::string::npos);
-    const std::string penalty = scratch("penalty.yaml");
-    std::ofstream(penalty) << obstacle.replace(obstacle.find(plot), plot.size(), "  collision_penalty: {weight: 20, clearance: 0.2}\n" + plot);
+    const std::string penalty = modelVariant(singularis::test::modelPath("three-rrr-obstacle"), "penalty.yaml",
+                                             {{"  plot:", "  collision_penalty: {weight: 20, clearance: 0.2}\n  plot:"}});
     const CliRun r = runCli("plan " + penalty + " --planner ompl:RRTConnect --time-limit 1 --out " + out);
     EXPECT_NE(r.err.find("plan: note: 'collision_penalty' weights the costs of the atlas planners only; ompl:RRTConnect "
                          "plans without it"),
               std::string::npos) << r.err;
-    std::string text = readText(singularis::test::modelPath("sinusoid-plan"));
-    const std::string from = "  r: 0.25\n";
-    ASSERT_NE(text.find(from), std::string::npos);
-    const std::string file = scratch("space-atlas.yaml");
-    std::ofstream(file) << text.replace(text.find(from), from.size(), from + "  space: atlas\n");
+    const std::string file = sinusoidVariant("space-atlas", "  r: 0.25\n", "  r: 0.25\n  space: atlas\n");
     const CliRun a = runCli("plan " + file + " --planner atlas_gbf --out " + out);
     EXPECT_EQ(a.status, 0) << a.err;
     EXPECT_NE(a.err.find("plan: note: 'space' is for OMPL's planners; atlas_gbf plans on its own atlas"), std::string::npos)
@@ -816,14 +814,12 @@ TEST(PlanCli, AStartOrGoalInCollisionFailsAtOnceWithEveryPlanner)
 {
     // The ball moved onto the goal's links (or the start's): the atlas planner reported no_path
     // after 158 charts, RRTConnect ran to its time limit.
-    const std::string model = readText(std::string(SINGULARIS_TEST_DATA_DIR) + "/five-bar-obstacle.yaml");
-    const std::string from = "pose: {xyz: [0.9, 0.5, 0.1]}";
-    ASSERT_NE(model.find(from), std::string::npos);
     for (const auto &[to, failure] : {std::pair<std::string, std::string>{"pose: {xyz: [0.6, 1.2, 0.1]}", "invalid_goal"},
                                       {"pose: {xyz: [-0.3, 1.3, 0.1]}", "invalid_start"}})
     {
-        const std::string file = scratch("ball-" + failure + ".yaml"), out = scratch("ball.json");
-        std::ofstream(file) << std::string(model).replace(model.find(from), from.size(), to);
+        const std::string file = modelVariant(std::string(SINGULARIS_TEST_DATA_DIR) + "/five-bar-obstacle.yaml",
+                                              "ball-" + failure + ".yaml", {{"pose: {xyz: [0.9, 0.5, 0.1]}", to}});
+        const std::string out = scratch("ball.json");
         for (const std::string planner : {"atlas_astar", "ompl:RRTConnect"})
         {
             const CliRun r = runCli("plan " + file + " --planner " + planner + " --time-limit 5 --out " + out);
@@ -838,12 +834,9 @@ TEST(PlanCli, AStartOrGoalInCollisionFailsAtOnceWithEveryPlanner)
 TEST(PlanCli, AStartMayRepeatAFixedCoordinateWithTheSameValue)
 {
     // As documented (a hexapod's may not): out.theta = 0 in the start and in 'fixed' of the 3-RRR.
-    std::string text = readText(singularis::test::modelPath("three-rrr-plan"));
-    const std::string from = "start: {out.x: 0.4, out.y: 0.6}";
-    ASSERT_NE(text.find(from), std::string::npos);
-    const std::string same = scratch("fixed-same.yaml"), other = scratch("fixed-other.yaml"), out = scratch("fixed.json");
-    std::ofstream(same) << std::string(text).replace(text.find(from), from.size(), "start: {out.x: 0.4, out.y: 0.6, out.theta: 0}");
-    std::ofstream(other) << std::string(text).replace(text.find(from), from.size(), "start: {out.x: 0.4, out.y: 0.6, out.theta: 0.1}");
+    const std::string model = singularis::test::modelPath("three-rrr-plan"), from = "start: {out.x: 0.4, out.y: 0.6}";
+    const std::string same = modelVariant(model, "fixed-same.yaml", {{from, "start: {out.x: 0.4, out.y: 0.6, out.theta: 0}"}});
+    const std::string other = modelVariant(model, "fixed-other.yaml", {{from, "start: {out.x: 0.4, out.y: 0.6, out.theta: 0.1}"}});
     const CliRun r = runCli("check " + same);
     EXPECT_EQ(r.status, 0) << r.err;
     const CliRun bad = runCli("check " + other);
