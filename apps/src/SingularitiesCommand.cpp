@@ -100,6 +100,18 @@ namespace singularis::apps
             return o.str();
         }
 
+        /** {"lo": [...], "hi": [...]} of a box. */
+        nlohmann::json boxJson(const solver::Box &box)
+        {
+            nlohmann::json lo = nlohmann::json::array(), hi = nlohmann::json::array();
+            for (const auto &r : box)
+            {
+                lo.push_back(jsonNumber(r.lo));
+                hi.push_back(jsonNumber(r.hi));
+            }
+            return {{"lo", std::move(lo)}, {"hi", std::move(hi)}};
+        }
+
         /** The variables whose sides σ does not bound (Variable::auxiliary). */
         nlohmann::json auxiliaryNames(const solver::System &system)
         {
@@ -120,26 +132,14 @@ namespace singularis::apps
         j["boxes"] = nlohmann::json::array();
         for (const auto &b : set.boxes)
         {
-            nlohmann::json lo = nlohmann::json::array(), hi = nlohmann::json::array();
-            for (const auto &r : b.box)
-            {
-                lo.push_back(jsonNumber(r.lo));
-                hi.push_back(jsonNumber(r.hi));
-            }
-            j["boxes"].push_back({{"lo", std::move(lo)}, {"hi", std::move(hi)}, {"certified", b.certified}});
+            nlohmann::json box = boxJson(b.box);
+            box["certified"] = b.certified;
+            j["boxes"].push_back(std::move(box));
         }
         // What a limit left unexplored: with `boxes`, an enclosure of the whole set.
         j["pending"] = nlohmann::json::array();
         for (const auto &b : set.pending)
-        {
-            nlohmann::json lo = nlohmann::json::array(), hi = nlohmann::json::array();
-            for (const auto &r : b)
-            {
-                lo.push_back(jsonNumber(r.lo));
-                hi.push_back(jsonNumber(r.hi));
-            }
-            j["pending"].push_back({{"lo", std::move(lo)}, {"hi", std::move(hi)}});
-        }
+            j["pending"].push_back(boxJson(b));
         const solver::SolverStats &st = set.stats;
         j["stats"] = {{"time_s", st.timeSeconds},       {"boxes_processed", st.boxesProcessed},
                       {"lps_solved", st.lpsSolved},     {"solution_boxes", st.solutionBoxes},
