@@ -236,10 +236,12 @@ namespace singularis::benchmarking
         }
         if (!world)
             throw mechanisms::InputError(path, 0, 0, "expected 'world' (the YAML problem file) in [problem]");
+        if (world->value.empty())
+            fail(*world, path, "expected 'world' as the name of the YAML problem file");
         c.world = (std::filesystem::path(path).parent_path() / world->value).lexically_normal().string();
         if (std::filesystem::is_directory(c.world))
             fail(*world, path, "the world file '" + world->value + "' (" + c.world + ") is a folder, not a YAML problem file");
-        if (world->value.empty() || !std::filesystem::is_regular_file(c.world))
+        if (!std::filesystem::is_regular_file(c.world))
             fail(*world, path, "the world file '" + world->value + "' (" + c.world + ") does not exist");
         if (c.planners.empty())
             throw mechanisms::InputError(path, 0, 0, "expected at least one planner in [planner] (e.g. 'rrtconnect=')");

@@ -105,6 +105,7 @@ TEST(BenchmarkConfig, BadConfigsNameTheFileAndLineBeforeAnyRun)
     expectError(head + "rrtconnect=\nrrtconnect.rnage=0.3\n", ".cfg", 5, "has no parameter 'rnage'");
     expectError(head + "rrtconnect=\nrrtconnect.range=abc\n", ".cfg", 5, "rejects 'abc'");
     expectError("[problem]\nworld = missing.yaml\n[planner]\nrrt=\n", ".cfg", 2, "does not exist");
+    expectError("[problem]\nworld =\n[planner]\nrrt=\n", ".cfg", 2, "the name of the YAML problem file");
     expectError("[problem]\nworld = " + kWorld + "\nstart.q9 = 1\n[planner]\nrrt=\n", ".cfg", 3, "'q9' is not a named coordinate");
     expectError("[problem]\nworld = " + kWorld + "\nstatespace = warp\n[planner]\nrrt=\n", ".cfg", 3, "unknown state space 'warp'");
     expectError("[benchmark]\nrun_count = 0\n", ".cfg", 2, "an integer of at least 1");
