@@ -105,6 +105,10 @@ namespace singularis::state_spaces
         }
         for (int i = 0; i < 36; ++i)
             set(kV + i, -widestForce, widestForce);
+        // (6.5)–(6.6) hold for v_i and −v_i; the branch of M that (6.11)–(6.12) make wrench-feasible
+        // is the one with v_ii = sqrt((B⁻¹)_ii) > 0 (Sect. 6.1). Newton may land on the other.
+        for (int i = 0; i < 6; ++i)
+            set(kV + 7 * i, 0.0, widestForce);
         for (int j = 0; j < k; ++j)
             set(kOmega + j, pose_.parameterRanges[j].lo, pose_.parameterRanges[j].hi);
 

@@ -107,6 +107,28 @@ TEST(WrenchFeasibleConstraint, LiftOfAFeasiblePoseLiesOnTheManifold)
     EXPECT_GT(c.wrenchJacobian(*x).determinant() * check.detJ, 0.0);
 }
 
+TEST(WrenchFeasibleConstraint, TheMirroredBranchOfAForceVectorIsOutsideTheDomain)
+{
+    // (6.5)–(6.6) also hold for −v_i; with it, (6.11)–(6.12) bound f0_i + |v_ii| and f0_i − |v_ii|,
+    // the wrong ends of the force range: such points are on M but must not be in D.
+    const mechanisms::Hexapod h = hexacrane();
+    const WrenchFeasibleConstraint c(h, sphere(), domain());
+    Eigen::VectorXd omega(2);
+    omega << 0.55, 0.75;
+    auto x = c.lift(spherePose(0.55, 0.75), omega);
+    ASSERT_TRUE(x);
+    const int i = 2;
+    x->segment<6>(WrenchFeasibleConstraint::kV + 6 * i) *= -1.0;
+    const double f0 = (*x)[WrenchFeasibleConstraint::kF0 + i], v = (*x)[WrenchFeasibleConstraint::kV + 7 * i];
+    (*x)[WrenchFeasibleConstraint::kS + i] = 1.0 / (f0 - v - h.forceLimits[i].lo);
+    (*x)[WrenchFeasibleConstraint::kT + i] = 1.0 / (h.forceLimits[i].hi - f0 - v);
+    Eigen::VectorXd F(c.getCoDimension());
+    c.function(*x, F);
+    EXPECT_LT(F.lpNorm<Eigen::Infinity>(), 1e-9);
+    EXPECT_LT(v, 0.0);
+    EXPECT_FALSE(c.inDomain(*x));
+}
+
 TEST(WrenchFeasibleConstraint, NoLiftWhereTheCablesCannotHold)
 {
     const WrenchFeasibleConstraint c(hexacrane(), sphere(), domain());

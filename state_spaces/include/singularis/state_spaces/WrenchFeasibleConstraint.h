@@ -31,7 +31,8 @@ namespace singularis::state_spaces
 
     /** The domain D of the navigation manifold: pose ranges and the clearances that bound the
         slack variables, as b_max does in Sect. 5.2 (the manifold runs off to g, s, t → ∞ at the
-        boundary of the feasible set, Fig. 6.5). */
+        boundary of the feasible set, Fig. 6.5). D also keeps v_ii ≥ 0: the mirrored −v_i solves
+        (6.5)–(6.6) too, and with it (6.11)–(6.12) would bound the wrong ends of the force range. */
     struct WrenchFeasibleDomain
     {
         std::array<solver::Interval, 6> pose;  ///< x, y, z, φ, θ, σ
